@@ -1,0 +1,338 @@
+package org.swim2d.physics;
+
+import java.util.Arrays;
+import java.util.Objects;
+import org.jbox2d.collision.shapes.CircleShape;
+import org.jbox2d.collision.shapes.PolygonShape;
+import org.jbox2d.collision.shapes.Shape;
+import org.jbox2d.collision.shapes.ShapeType;
+import org.jbox2d.common.Settings;
+import org.jbox2d.common.Transform;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.BodyType;
+import org.jbox2d.dynamics.Fixture;
+
+/**
+ * Applies the fluid's forces to the registered bodies, fixture by fixture, from their current state (step 1 of
+ * the original's order of operations; original-facts section 2):
+ * <ul>
+ *   <li>buoyancy (eq. 1): {@code rho C_b A_sub |g|} straight up at the submerged centroid;</li>
+ *   <li>drag (eq. 2): at both ends of each submerged leading edge, weight 1/2 each,
+ *       {@code F = -C_d L_perp (1/2) |v.n|^p n} along the outward normal n;</li>
+ *   <li>lift (off unless {@code liftCoefficient > 0}): at the same points,
+ *       {@code C_L (1/2) (n.v^)(e^.v^) |e| |v|^p} along v^ turned +90 degrees.</li>
+ * </ul>
+ * Polygons are clipped exactly; circles get the exact circular-segment buoyancy and drag on 16 chords of their
+ * wet arc. Only dynamic, active bodies feel the fluid. {@link #apply()} allocates nothing (arrays grow only in
+ * {@link #add} or when a fixture was added to a body after it was registered), computes in double and applies
+ * float forces. What it applied stays readable until the next call, for drawing and tests.
+ *
+ * @implNote Not thread-safe; one controller per world.
+ */
+public final class FluidController {
+  /** Longest wet chain of one fixture: a circle's 16 chords (17 points) or an 8-gon's 9. */
+  private static final int MAX_CHAIN = Math.max(Settings.maxPolygonVertices, Submerged.CIRCLE_CHORDS) + 1;
+  private static final int MAX_SAMPLES = 2 * (MAX_CHAIN - 1);
+
+  private FluidParams params;
+  private Body[] bodies = new Body[8];
+  private int bodyCount;
+
+  // Per-fixture scratch, in double.
+  private final double[] vertexX = new double[MAX_CHAIN];
+  private final double[] vertexY = new double[MAX_CHAIN];
+  private final double[] chainX = new double[MAX_CHAIN];
+  private final double[] chainY = new double[MAX_CHAIN];
+  private final double[] centroid = new double[2];
+  private final Vec2 point = new Vec2();
+  private final Vec2 force = new Vec2();
+
+  private final SubmergedPieces pieces = new SubmergedPieces();
+  private final ForceSamples drag = new ForceSamples();
+  private final ForceSamples lift = new ForceSamples();
+
+  public FluidController(FluidParams params) {
+    this.params = Objects.requireNonNull(params, "params");
+  }
+
+  public FluidParams params() {
+    return params;
+  }
+
+  /** Replaces the fluid; takes effect at the next {@link #apply()} (the GUI changes it live). */
+  public void setParams(FluidParams p) {
+    params = Objects.requireNonNull(p, "params");
+  }
+
+  /** Registers a body with the fluid; adding a body twice has no further effect. */
+  public void add(Body body) {
+    Objects.requireNonNull(body, "body");
+    for (int i = 0; i < bodyCount; i++) {
+      if (bodies[i] == body) {
+        return;
+      }
+    }
+    if (bodyCount == bodies.length) {
+      bodies = Arrays.copyOf(bodies, 2 * bodies.length);
+    }
+    bodies[bodyCount++] = body;
+    int fixtures = 0;
+    for (int i = 0; i < bodyCount; i++) {
+      for (Fixture f = bodies[i].getFixtureList(); f != null; f = f.getNext()) {
+        fixtures++;
+      }
+    }
+    pieces.ensureRoom(fixtures, fixtures * MAX_CHAIN);
+    drag.ensureRoom(fixtures * MAX_SAMPLES);
+    lift.ensureRoom(fixtures * MAX_SAMPLES);
+  }
+
+  /** Unregisters a body (call before destroying it in the world); unknown bodies are ignored. */
+  public void remove(Body body) {
+    for (int i = 0; i < bodyCount; i++) {
+      if (bodies[i] == body) {
+        System.arraycopy(bodies, i + 1, bodies, i, bodyCount - i - 1);
+        bodies[--bodyCount] = null;
+        return;
+      }
+    }
+  }
+
+  public int bodyCount() {
+    return bodyCount;
+  }
+
+  /** Computes and applies buoyancy, drag and lift to every registered body from its current state. */
+  public void apply() {
+    FluidParams fluid = params; // one consistent fluid for the whole step
+    pieces.clear();
+    drag.clear();
+    lift.clear();
+    for (int b = 0; b < bodyCount; b++) {
+      Body body = bodies[b];
+      if (body.getType() != BodyType.DYNAMIC || !body.isActive()) {
+        continue;
+      }
+      Vec2 g = body.getWorld().getGravity();
+      double gravity = Math.sqrt((double) g.x * g.x + (double) g.y * g.y);
+      for (Fixture f = body.getFixtureList(); f != null; f = f.getNext()) {
+        applyToFixture(body, f, fluid, gravity);
+      }
+    }
+  }
+
+  private void applyToFixture(Body body, Fixture fixture, FluidParams fluid, double gravity) {
+    Shape shape = fixture.getShape();
+    Transform xf = body.getTransform();
+    double c = xf.q.c;
+    double s = xf.q.s;
+    double surface = fluid.surfaceHeight();
+    int m;
+    double area;
+    double cx;
+    double cy;
+    if (shape.getType() == ShapeType.POLYGON) {
+      PolygonShape polygon = (PolygonShape) shape;
+      int n = polygon.getVertexCount();
+      for (int i = 0; i < n; i++) {
+        Vec2 v = polygon.m_vertices[i];
+        vertexX[i] = xf.p.x + (c * v.x - s * v.y);
+        vertexY[i] = xf.p.y + (s * v.x + c * v.y);
+      }
+      m = Submerged.clipPolygon(vertexX, vertexY, n, surface, chainX, chainY);
+      if (m == 0) {
+        return;
+      }
+      area = Submerged.areaAndCentroid(chainX, chainY, m, centroid);
+      cx = centroid[0];
+      cy = centroid[1];
+    } else if (shape.getType() == ShapeType.CIRCLE) {
+      CircleShape circle = (CircleShape) shape;
+      double r = circle.m_radius;
+      double ox = xf.p.x + (c * circle.m_p.x - s * circle.m_p.y);
+      double oy = xf.p.y + (s * circle.m_p.x + c * circle.m_p.y);
+      m = Submerged.clipCircle(ox, oy, r, surface, Submerged.CIRCLE_CHORDS, chainX, chainY);
+      if (m == 0) {
+        return;
+      }
+      area = Submerged.circleWetArea(r, surface - oy);
+      cx = ox;
+      cy = oy + Submerged.circleWetCentroidY(r, surface - oy);
+    } else {
+      return; // edges and chains enclose no fluid
+    }
+
+    pieces.ensureRoom(1, m);
+    drag.ensureRoom(2 * (m - 1));
+    lift.ensureRoom(2 * (m - 1));
+    for (int i = 0; i + 1 < m; i++) {
+      edgeForces(body, chainX[i], chainY[i], chainX[i + 1], chainY[i + 1], fluid);
+    }
+
+    // Eq. 1; below float epsilon of wet area the original gives no buoyancy.
+    float buoyancy = 0;
+    if (area >= Submerged.WET_EPSILON) {
+      buoyancy = (float) (fluid.density() * fluid.buoyancyScale() * area * gravity);
+      point.set((float) cx, (float) cy);
+      force.set(0, buoyancy);
+      body.applyForce(force, point);
+    }
+    int outline = Submerged.isClosed(chainX, chainY, m) ? m - 1 : m;
+    pieces.add(body, fixture, chainX, chainY, outline, area, cx, cy, buoyancy);
+  }
+
+  /** Drag and lift on submerged edge a -> b (counter-clockwise, so (e_y, -e_x) points out of the body). */
+  private void edgeForces(Body body, double ax, double ay, double bx, double by, FluidParams fluid) {
+    double ex = bx - ax;
+    double ey = by - ay;
+    double length = Math.sqrt(ex * ex + ey * ey);
+    if (length == 0) {
+      return;
+    }
+    double nx = ey / length;
+    double ny = -ex / length;
+    edgeSample(body, ax, ay, ex, ey, length, nx, ny, fluid);
+    edgeSample(body, bx, by, ex, ey, length, nx, ny, fluid);
+  }
+
+  /** One end (weight 1/2) of a submerged edge e with unit outward normal n, at world point p. */
+  private void edgeSample(Body body, double px, double py, double ex, double ey, double length,
+                          double nx, double ny, FluidParams fluid) {
+    // Velocity of the body point relative to the fluid: v_body + w x (p - c) - flow.
+    Vec2 linear = body.getLinearVelocity();
+    Vec2 center = body.getWorldCenter();
+    double w = body.getAngularVelocity();
+    double vx = linear.x - w * (py - center.y) - fluid.flowVelocity();
+    double vy = linear.y + w * (px - center.x);
+    double normalSpeed = vx * nx + vy * ny;
+    if (!(normalSpeed > 0)) {
+      return; // trailing face: no drag, no lift
+    }
+    double speed = Math.sqrt(vx * vx + vy * vy);
+    double p = fluid.dragExponent();
+    // Eq. 2: L_perp = |e . p^| is the edge's extent across the flow, p^ = (-v_y, v_x) / |v|.
+    double extent = Math.abs(-ex * vy + ey * vx) / speed;
+    double dragMagnitude = fluid.dragCoefficient() * extent * 0.5 * power(normalSpeed, p);
+    float fx = (float) (-dragMagnitude * nx);
+    float fy = (float) (-dragMagnitude * ny);
+    float sx = (float) px;
+    float sy = (float) py;
+    point.set(sx, sy);
+    force.set(fx, fy);
+    body.applyForce(force, point);
+    drag.add(sx, sy, fx, fy);
+
+    if (fluid.liftCoefficient() > 0) {
+      double ux = vx / speed;
+      double uy = vy / speed;
+      double alongEdge = (ex * ux + ey * uy) / length;
+      double liftMagnitude = fluid.liftCoefficient() * 0.5 * (normalSpeed / speed) * alongEdge * length
+          * power(speed, p);
+      float lx = (float) (-uy * liftMagnitude);
+      float ly = (float) (ux * liftMagnitude);
+      force.set(lx, ly);
+      body.applyForce(force, point);
+      lift.add(sx, sy, lx, ly);
+    }
+  }
+
+  /** x^p for x > 0; p = 1 and p = 2 exactly, others through StrictMath for reproducibility. */
+  private static double power(double x, double p) {
+    if (p == 1) {
+      return x;
+    }
+    if (p == 2) {
+      return x * x;
+    }
+    return StrictMath.pow(x, p);
+  }
+
+  // ---- Read-only record of the last apply() ----
+
+  /** Wet pieces of the last step, one per wet fixture of a dynamic registered body. */
+  public int pieceCount() {
+    return pieces.count();
+  }
+
+  public Body pieceBody(int i) {
+    return pieces.body(i);
+  }
+
+  public Fixture pieceFixture(int i) {
+    return pieces.fixture(i);
+  }
+
+  /** Vertices of piece i's submerged polygon (world, counter-clockwise; a circle's is its 16-chord outline). */
+  public int pieceVertexCount(int i) {
+    return pieces.vertexCount(i);
+  }
+
+  public float pieceVertexX(int i, int k) {
+    return pieces.vertexX(i, k);
+  }
+
+  public float pieceVertexY(int i, int k) {
+    return pieces.vertexY(i, k);
+  }
+
+  /** Submerged area, m^2 (exact for circles). */
+  public float pieceArea(int i) {
+    return pieces.area(i);
+  }
+
+  public float pieceCentroidX(int i) {
+    return pieces.centroidX(i);
+  }
+
+  public float pieceCentroidY(int i) {
+    return pieces.centroidY(i);
+  }
+
+  /** The upward buoyant force applied at piece i's centroid, N (0 below float epsilon of wet area). */
+  public float buoyancyForceY(int i) {
+    return pieces.buoyancyY(i);
+  }
+
+  /** Drag forces applied in the last step, one per leading sample point. */
+  public int dragSampleCount() {
+    return drag.count();
+  }
+
+  public float dragPointX(int i) {
+    return drag.pointX(i);
+  }
+
+  public float dragPointY(int i) {
+    return drag.pointY(i);
+  }
+
+  public float dragForceX(int i) {
+    return drag.forceX(i);
+  }
+
+  public float dragForceY(int i) {
+    return drag.forceY(i);
+  }
+
+  /** Lift forces applied in the last step (none while the lift coefficient is 0). */
+  public int liftSampleCount() {
+    return lift.count();
+  }
+
+  public float liftPointX(int i) {
+    return lift.pointX(i);
+  }
+
+  public float liftPointY(int i) {
+    return lift.pointY(i);
+  }
+
+  public float liftForceX(int i) {
+    return lift.forceX(i);
+  }
+
+  public float liftForceY(int i) {
+    return lift.forceY(i);
+  }
+}

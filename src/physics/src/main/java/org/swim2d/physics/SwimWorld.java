@@ -1,0 +1,129 @@
+package org.swim2d.physics;
+
+import java.util.Objects;
+import org.jbox2d.collision.shapes.Shape;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.BodyDef;
+import org.jbox2d.dynamics.FixtureDef;
+import org.jbox2d.dynamics.World;
+
+/**
+ * A JBox2D world with the fluid and a fixed-step clock, stepped in the original's order (original-facts
+ * section 1): {@link #applyFluidForces()}, then the controllers' torques (done by the caller), then
+ * {@link #stepWorld()}, which also clears the forces.
+ *
+ * <pre>{@code
+ * SwimWorld w = new SwimWorld(WorldSettings.defaults(), FluidParams.water());
+ * Body box = w.createBody(def, shape, 0.5f, true);
+ * for (int k = 0; k < 600; k++) {
+ *   w.applyFluidForces();
+ *   // controller torques here
+ *   w.stepWorld();
+ * }
+ * }</pre>
+ *
+ * @implNote Not thread-safe; separate instances may be stepped on separate threads (no edge or chain shapes take
+ *     part in contacts, because nothing collides).
+ */
+public final class SwimWorld {
+  private final World world;
+  private final FluidController fluid;
+  private final Vec2 gravity = new Vec2();
+  private WorldSettings settings;
+  private long steps;
+  private double time;
+
+  public SwimWorld(WorldSettings settings, FluidParams fluid) {
+    this.settings = Objects.requireNonNull(settings, "settings");
+    this.world = new World(new Vec2(0, (float) settings.gravityY()));
+    this.fluid = new FluidController(Objects.requireNonNull(fluid, "fluid"));
+    setSettings(settings);
+  }
+
+  public World world() {
+    return world;
+  }
+
+  public FluidController fluid() {
+    return fluid;
+  }
+
+  public WorldSettings settings() {
+    return settings;
+  }
+
+  /** Replaces the settings; gravity and sleeping change now, the rest at the next {@link #stepWorld()}. */
+  public void setSettings(WorldSettings s) {
+    settings = Objects.requireNonNull(s, "settings");
+    world.setGravity(gravity.set(0, (float) s.gravityY()));
+    world.setAllowSleep(s.allowSleep());
+    world.setWarmStarting(s.warmStarting());
+    world.setContinuousPhysics(s.continuousCollision());
+  }
+
+  /** The time step, s. */
+  public double dt() {
+    return settings.dt();
+  }
+
+  /** World steps taken so far. */
+  public long stepCount() {
+    return steps;
+  }
+
+  /** Simulated time so far: the sum of the time steps taken, s. */
+  public double time() {
+    return time;
+  }
+
+  /**
+   * Creates a body with one fixture that collides with nothing (group index -1, category and mask bits 0, as
+   * every fixture of the original; friction 0.2, restitution 0) and registers it with the fluid if
+   * {@code inFluid}. The body's type (dynamic or static) comes from {@code def}; the shape is copied.
+   *
+   * @param density areal density, kg/m^2 (mass = area x density)
+   */
+  public Body createBody(BodyDef def, Shape shape, float density, boolean inFluid) {
+    Body body = world.createBody(Objects.requireNonNull(def, "def"));
+    FixtureDef fixture = new FixtureDef();
+    fixture.shape = Objects.requireNonNull(shape, "shape");
+    fixture.density = density;
+    fixture.friction = 0.2f;
+    fixture.restitution = 0;
+    fixture.filter.groupIndex = -1;
+    fixture.filter.categoryBits = 0;
+    fixture.filter.maskBits = 0;
+    body.createFixture(fixture);
+    if (inFluid) {
+      fluid.add(body);
+    }
+    return body;
+  }
+
+  /** Step 1 of a step: buoyancy, drag and lift on every body in the fluid. */
+  public void applyFluidForces() {
+    fluid.apply();
+  }
+
+  /**
+   * Step 3 of a step: re-applies sleeping, warm starting and continuous collision from the settings (as the
+   * original's GUI does every frame) and advances the world by dt with the settings' iterations.
+   */
+  public void stepWorld() {
+    WorldSettings s = settings;
+    world.setAllowSleep(s.allowSleep());
+    world.setWarmStarting(s.warmStarting());
+    world.setContinuousPhysics(s.continuousCollision());
+    double dt = s.dt();
+    world.step((float) dt, s.velocityIterations(), s.positionIterations());
+    steps++;
+    time += dt;
+  }
+
+  /** {@link #applyFluidForces()} then {@link #stepWorld()}: one step of a scene without controllers. */
+  public void step() {
+    applyFluidForces();
+    stepWorld();
+  }
+}
