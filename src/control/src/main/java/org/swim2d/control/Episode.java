@@ -1,0 +1,157 @@
+package org.swim2d.control;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.physics.SwimWorld;
+
+/**
+ * One simulated episode: a fresh world with one or more characters, stepped at a fixed dt in the original's
+ * order of operations (facts section 1):
+ *
+ * <ol>
+ *   <li>fluid forces (buoyancy and drag) from the current state;
+ *   <li>each character's controllers apply their torques at character time t = k dt, starting at 0;
+ *   <li>the world step (dt, 8 velocity and 3 position iterations);
+ *   <li>observers sample the state after the step (what the cost sees).
+ * </ol>
+ *
+ * The same inputs give bit-identical results: every episode builds its own world, and the per-step path uses
+ * StrictMath and no shared state. An episode whose state becomes non-finite or runs away stops and reports
+ * {@link #blownUp()}; it never throws.
+ */
+public final class Episode {
+  /** A body farther than this from the origin (m) counts as a blown-up simulation. */
+  public static final double RUNAWAY_DISTANCE = 1e5;
+
+  /** A character and its parameter vector. */
+  public record Entry(CharacterSpec spec, double[] params) {}
+
+  private final EpisodeSettings settings;
+  private final SwimWorld world;
+  private final Swimmer[] swimmers;
+  private final List<StepObserver> observers = new ArrayList<>();
+  private StepObserver[] observerArray = new StepObserver[0];
+
+  private long steps;
+  private long stepsAtBase;
+  private double timeAtBase;
+  private double time;
+  private boolean blownUp;
+
+  public Episode(EpisodeSettings settings, List<Entry> entries) {
+    this.settings = settings;
+    this.world = new SwimWorld(settings.world(), settings.fluid());
+    this.swimmers = new Swimmer[entries.size()];
+    for (int i = 0; i < swimmers.length; i++) {
+      Entry e = entries.get(i);
+      swimmers[i] = Swimmer.build(world, e.spec(), e.params(), settings.legacy(), 0);
+    }
+  }
+
+  public static Episode of(CharacterSpec spec, double[] params, EpisodeSettings settings) {
+    return new Episode(settings, List.of(new Entry(spec, params)));
+  }
+
+  /** Number of steps of length {@code dt} in {@code seconds} (600 for 10 s at 60 Hz). */
+  public static long stepsFor(double seconds, double dt) {
+    return Math.round(seconds / dt);
+  }
+
+  public Episode observe(StepObserver o) {
+    observers.add(o);
+    observerArray = observers.toArray(new StepObserver[0]);
+    return this;
+  }
+
+  /** Advances one step; returns false (and does nothing) once the simulation has blown up. */
+  public boolean step() {
+    if (blownUp) {
+      return false;
+    }
+    world.applyFluidForces();
+    for (Swimmer s : swimmers) {
+      s.actuate(time);
+    }
+    for (StepObserver o : observerArray) {
+      o.beforeStep(this);
+    }
+    world.stepWorld();
+    steps++;
+    time = timeAtBase + (steps - stepsAtBase) * world.dt();
+    for (Swimmer s : swimmers) {
+      if (s.blownUp(RUNAWAY_DISTANCE)) {
+        blownUp = true;
+        return false;
+      }
+    }
+    for (StepObserver o : observerArray) {
+      o.afterStep(this);
+    }
+    return true;
+  }
+
+  /** Runs {@code n} steps or until the simulation blows up; returns true if all ran. */
+  public boolean run(long n) {
+    for (long i = 0; i < n; i++) {
+      if (!step()) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /** Runs for {@code seconds} of simulated time at the world's dt. */
+  public boolean runFor(double seconds) {
+    return run(stepsFor(seconds, world.dt()));
+  }
+
+  /**
+   * Changes how the world steps (the GUI's Hz and iterations). Time keeps counting from where it is, so a change
+   * of dt does not make the controllers jump.
+   */
+  public void setWorldSettings(org.swim2d.physics.WorldSettings s) {
+    stepsAtBase = steps;
+    timeAtBase = time;
+    world.setSettings(s);
+  }
+
+  public EpisodeSettings settings() {
+    return settings;
+  }
+
+  public SwimWorld world() {
+    return world;
+  }
+
+  public int swimmerCount() {
+    return swimmers.length;
+  }
+
+  public Swimmer swimmer(int i) {
+    return swimmers[i];
+  }
+
+  /** The first (for the optimizer, the only) character. */
+  public Swimmer swimmer() {
+    return swimmers[0];
+  }
+
+  /** Steps taken. */
+  public long steps() {
+    return steps;
+  }
+
+  /** Simulated time reached, s. */
+  public double time() {
+    return time;
+  }
+
+  public double dt() {
+    return world.dt();
+  }
+
+  public boolean blownUp() {
+    return blownUp;
+  }
+}

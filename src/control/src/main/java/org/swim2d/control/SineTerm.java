@@ -1,0 +1,22 @@
+package org.swim2d.control;
+
+/**
+ * One sine basis term {@code A sin(2 pi x / T + phi)} (paper eqs. 5 and 7).
+ *
+ * @param amplitude A (N·m for a motor, rad for a trajectory)
+ * @param period T in units of the input (s for time, phase units for a joint-angle phase); floored at 1e-5 as
+ *     the original does, so a zero period cannot divide by zero
+ * @param phase phi, rad
+ */
+public record SineTerm(double amplitude, double period, double phase) {
+  /** The original's floor on periods and standard deviations (facts section 4). */
+  public static final double MIN_PERIOD = 1e-5;
+
+  public SineTerm {
+    period = Math.max(period, MIN_PERIOD);
+  }
+
+  public double value(double x) {
+    return amplitude * StrictMath.sin(Angles.TWO_PI * x / period + phase);
+  }
+}

@@ -1,0 +1,283 @@
+package org.swim2d.control;
+
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.jbox2d.collision.shapes.CircleShape;
+import org.jbox2d.collision.shapes.PolygonShape;
+import org.jbox2d.collision.shapes.Shape;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.BodyDef;
+import org.jbox2d.dynamics.BodyType;
+import org.jbox2d.dynamics.joints.RevoluteJoint;
+import org.jbox2d.dynamics.joints.RevoluteJointDef;
+import org.swim2d.control.spec.BasisSpec;
+import org.swim2d.control.spec.BodySpec;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ControllerSpec;
+import org.swim2d.control.spec.JointSpec;
+import org.swim2d.control.spec.Point;
+import org.swim2d.control.spec.ShapeSpec;
+import org.swim2d.physics.SwimWorld;
+
+/**
+ * A character built into a world: its bodies, joints and one {@link JointDrive} per controller, made from a
+ * {@link CharacterSpec} and a parameter vector. {@link #actuate} is step 2 of the original's order of operations
+ * (facts section 1) and allocates nothing.
+ */
+public final class Swimmer {
+  private final CharacterSpec spec;
+  private final Body[] bodies;
+  private final RevoluteJoint[] joints;
+  private final JointDrive[] drives;
+  private final Body root;
+  private final float startX;
+  private final float startY;
+  private final float startAngle;
+  private final PhaseSource.JointAngles jointAngles;
+
+  private double stepEnergy;
+  private double legacyStepEnergy;
+
+  private Swimmer(CharacterSpec spec, Body[] bodies, RevoluteJoint[] joints, JointDrive[] drives, Body root) {
+    this.spec = spec;
+    this.bodies = bodies;
+    this.joints = joints;
+    this.drives = drives;
+    this.root = root;
+    this.startX = root.getPosition().x;
+    this.startY = root.getPosition().y;
+    this.startAngle = root.getAngle();
+    this.jointAngles = j -> this.joints[j].getJointAngle();
+  }
+
+  /**
+   * Builds {@code spec} into {@code world} driven by {@code params}, placed so that the root body's origin sits
+   * at {@code (x, surface)} (facts section 1: the root centre exactly on the water line).
+   */
+  public static Swimmer build(SwimWorld world, CharacterSpec character, double[] params, Set<Legacy> legacy,
+      double x) {
+    CharacterSpec spec = character.forLegacy(legacy);
+    if (params.length != spec.layout().size()) {
+      throw new IllegalArgumentException(
+          spec.id() + ": expected " + spec.layout().size() + " parameters, got " + params.length);
+    }
+    Point rootPos = spec.bodies().get(spec.bodyIndex(spec.root())).position();
+    double surface = world.fluid().params().surfaceHeight();
+    double dx = x - rootPos.x();
+    double dy = surface - rootPos.y();
+
+    List<BodySpec> bs = spec.bodies();
+    Body[] bodies = new Body[bs.size()];
+    for (int i = 0; i < bodies.length; i++) {
+      BodySpec b = bs.get(i);
+      BodyDef def = new BodyDef();
+      def.type = BodyType.DYNAMIC;
+      def.position.set((float) (b.position().x() + dx), (float) (b.position().y() + dy));
+      def.angle = (float) b.angle();
+      bodies[i] = world.createBody(def, shape(b.shape()), (float) b.density(), true);
+      bodies[i].setUserData(b);
+    }
+
+    List<JointSpec> js = spec.joints();
+    RevoluteJoint[] joints = new RevoluteJoint[js.size()];
+    for (int i = 0; i < joints.length; i++) {
+      JointSpec j = js.get(i);
+      RevoluteJointDef def = new RevoluteJointDef();
+      Vec2 anchor = new Vec2((float) (j.anchor().x() + dx), (float) (j.anchor().y() + dy));
+      // JBox2D 2.2.1.1 sets referenceAngle = angle(B) - angle(A): q = 0 in the build pose (correction 11).
+      def.initialize(bodies[spec.bodyIndex(j.parent())], bodies[spec.bodyIndex(j.child())], anchor);
+      def.collideConnected = false;
+      if (j.limited()) {
+        def.enableLimit = true;
+        def.lowerAngle = (float) (double) j.lower();
+        def.upperAngle = (float) (double) j.upper();
+      }
+      for (int c = 0; c < j.copies(); c++) {
+        // The original attached its trajectory to the last copy of a duplicated joint.
+        joints[i] = (RevoluteJoint) world.world().createJoint(def);
+      }
+    }
+
+    Map<String, Integer> offsets = blockOffsets(spec);
+    List<ControllerSpec> cs = spec.controllers();
+    JointDrive[] drives = new JointDrive[cs.size()];
+    for (int i = 0; i < drives.length; i++) {
+      ControllerSpec c = cs.get(i);
+      int ji = spec.jointIndex(c.joint());
+      RevoluteJoint joint = joints[ji];
+      double[] values = c.basis().values(params, offsets.get(c.block()));
+      PhaseSource phase =
+          c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
+      boolean reaction = c.reaction() || !legacy.contains(Legacy.REACTION_TORQUE);
+      boolean passive = c.passive() && legacy.contains(Legacy.HUMAN_MOTORS);
+      drives[i] =
+          c.kind() == ControllerSpec.Kind.TRAJECTORY
+              ? JointDrive.tracking(ji, joint, phase, trajectory(c, values),
+                  new PdController(c.kp(), c.kd(), legacy.contains(Legacy.PD_SIGN)), reaction, passive)
+              : JointDrive.motor(ji, joint, phase, motor(c, values, !legacy.contains(Legacy.MOTOR_CLIP)),
+                  reaction, passive);
+    }
+    return new Swimmer(spec, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())]);
+  }
+
+  /** Offset of each parameter block in the vector, in order of first use (as the layout was built). */
+  static Map<String, Integer> blockOffsets(CharacterSpec spec) {
+    Map<String, Integer> offsets = new HashMap<>();
+    int next = 0;
+    for (ControllerSpec c : spec.controllers()) {
+      if (!offsets.containsKey(c.block())) {
+        offsets.put(c.block(), next);
+        next += c.basis().freeSlots().size();
+      }
+    }
+    return offsets;
+  }
+
+  private static Shape shape(ShapeSpec s) {
+    if (s instanceof ShapeSpec.Box b) {
+      PolygonShape p = new PolygonShape();
+      p.setAsBox((float) (b.width() / 2), (float) (b.height() / 2));
+      return p;
+    }
+    if (s instanceof ShapeSpec.Circle c) {
+      CircleShape circle = new CircleShape();
+      circle.m_radius = (float) c.radius();
+      return circle;
+    }
+    List<Point> v = ((ShapeSpec.Polygon) s).vertices();
+    Vec2[] verts = new Vec2[v.size()];
+    for (int i = 0; i < verts.length; i++) {
+      verts[i] = new Vec2((float) v.get(i).x(), (float) v.get(i).y());
+    }
+    PolygonShape p = new PolygonShape();
+    p.set(verts, verts.length);
+    return p;
+  }
+
+  private static Trajectory trajectory(ControllerSpec c, double[] v) {
+    BasisSpec b = c.basis();
+    if (b.type() == BasisSpec.Type.POLYNOMIAL) {
+      Double[] coeffs = new Double[v.length];
+      for (int k = 0; k < v.length; k++) {
+        coeffs[k] = v[k];
+      }
+      return new PolynomialTrajectory(List.of(coeffs));
+    }
+    return new SineTrajectory(sineTerms(v, b.terms(), c.phaseShift()));
+  }
+
+  private static TorqueMotor motor(ControllerSpec c, double[] v, boolean clipBelow) {
+    BasisSpec b = c.basis();
+    if (b.type() == BasisSpec.Type.SINE) {
+      return new SineTorqueMotor(sineTerms(v, b.terms(), c.phaseShift()), c.maxTorque(), clipBelow);
+    }
+    GaussianTorqueMotor.Gaussian[] g = new GaussianTorqueMotor.Gaussian[b.terms()];
+    for (int j = 0; j < g.length; j++) {
+      g[j] = new GaussianTorqueMotor.Gaussian(v[1 + 3 * j], v[2 + 3 * j], v[3 + 3 * j]);
+    }
+    return new GaussianTorqueMotor(v[0], List.of(g), c.maxTorque(), clipBelow).shiftedBy(c.meanShift());
+  }
+
+  private static List<SineTerm> sineTerms(double[] v, int n, double phaseShift) {
+    SineTerm[] t = new SineTerm[n];
+    for (int j = 0; j < n; j++) {
+      t[j] = new SineTerm(v[3 * j], v[3 * j + 1], v[3 * j + 2] + phaseShift);
+    }
+    return List.of(t);
+  }
+
+  /**
+   * Computes and applies every joint torque for character time {@code t} (s). Also totals this step's energy:
+   * the sum of |tau_j| (correction 8) and the original's |sum of signed PD torques| + sum of |motor torques|.
+   */
+  public void actuate(double t) {
+    double sum = 0;
+    double signedPd = 0;
+    double motors = 0;
+    for (JointDrive d : drives) {
+      double tau = d.actuate(t, jointAngles);
+      sum += Math.abs(tau);
+      if (d.isMotor()) {
+        motors += Math.abs(tau);
+      } else {
+        signedPd += tau;
+      }
+    }
+    stepEnergy = sum;
+    legacyStepEnergy = Math.abs(signedPd) + motors;
+  }
+
+  public CharacterSpec spec() {
+    return spec;
+  }
+
+  public Body root() {
+    return root;
+  }
+
+  public int bodyCount() {
+    return bodies.length;
+  }
+
+  public Body body(int i) {
+    return bodies[i];
+  }
+
+  public int jointCount() {
+    return joints.length;
+  }
+
+  public RevoluteJoint joint(int i) {
+    return joints[i];
+  }
+
+  public int driveCount() {
+    return drives.length;
+  }
+
+  public JointDrive drive(int i) {
+    return drives[i];
+  }
+
+  /** Sum over joints of |tau_j| applied in the last {@link #actuate} (N·m). */
+  public double stepEnergy() {
+    return stepEnergy;
+  }
+
+  /** The original's energy sample for the last step (legacy {@code energy-sum}). */
+  public double legacyStepEnergy() {
+    return legacyStepEnergy;
+  }
+
+  public double startX() {
+    return startX;
+  }
+
+  public double startY() {
+    return startY;
+  }
+
+  public double startAngle() {
+    return startAngle;
+  }
+
+  /** True if any body's position, angle or velocity is NaN or infinite, or outside {@code limit} metres. */
+  public boolean blownUp(double limit) {
+    for (Body b : bodies) {
+      float x = b.getPosition().x;
+      float y = b.getPosition().y;
+      float a = b.getAngle();
+      float vx = b.getLinearVelocity().x;
+      float vy = b.getLinearVelocity().y;
+      float w = b.getAngularVelocity();
+      if (!(Math.abs(x) <= limit && Math.abs(y) <= limit && Float.isFinite(a) && Float.isFinite(vx)
+          && Float.isFinite(vy) && Float.isFinite(w))) {
+        return true;
+      }
+    }
+    return false;
+  }
+}

@@ -1,0 +1,518 @@
+package org.swim2d.control.spec;
+
+import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonParser;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.HexFormat;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.swim2d.control.InputException;
+import org.swim2d.control.Legacy;
+import org.swim2d.control.ParameterLayout;
+
+/**
+ * Reads and validates a character file ({@code docs/formats.md}). Every problem is one {@link InputException}
+ * line naming the file and the JSON path. Objects may carry {@code "legacy": {"<switch>": {overrides}}}: when that
+ * switch is on, the overrides replace the object's fields (this is how the original's defects stay data).
+ */
+public final class CharacterLoader {
+  private static final ObjectMapper JSON =
+      new ObjectMapper().enable(JsonParser.Feature.STRICT_DUPLICATE_DETECTION);
+
+  private static final Set<String> TOP =
+      Set.of("id", "description", "include", "root", "bodies", "joints", "controllers", "experiments",
+          "originalUnusedSlots");
+  private static final Set<String> PART = Set.of("description", "include", "bodies", "joints", "controllers");
+  private static final Set<String> BODY =
+      Set.of("name", "box", "polygon", "circle", "position", "angle", "density", "color", "legacy");
+  private static final Set<String> JOINT =
+      Set.of("name", "parent", "child", "anchor", "limits", "copies", "legacy");
+  private static final Set<String> CONTROLLER =
+      Set.of("joint", "trajectory", "motor", "params", "phase", "kp", "kd", "phaseShift", "meanShift",
+          "reaction", "passive", "legacy");
+  private static final Set<String> BASIS = Set.of("type", "terms", "degree", "maxTorque", "map");
+  private static final Set<String> MAPPING = Set.of("fixed", "scale", "offset", "abs", "floor");
+  private static final Set<String> EXPERIMENT =
+      Set.of("name", "description", "seconds", "goalSpeed", "goalDisplacement", "weights",
+          "orientationThreshold", "iterations", "stopCost", "printEvery", "population", "sigma",
+          "initialValue", "legacy");
+  private static final Set<String> WEIGHTS = Set.of("speed", "displacement", "energy", "orientation");
+
+  private final Set<Legacy> legacy;
+
+  private CharacterLoader(Set<Legacy> legacy) {
+    this.legacy = Set.copyOf(legacy);
+  }
+
+  /**
+   * Loads {@code file} (and the parts it includes) with every correction on; {@link CharacterSpec#forLegacy}
+   * gives the same character with legacy switches applied.
+   */
+  public static CharacterSpec load(Path file) {
+    Source source = read(file);
+    return source.resolve(Set.of());
+  }
+
+  /** Loads {@code file} with the given legacy switches applied. */
+  public static CharacterSpec load(Path file, Set<Legacy> legacy) {
+    return read(file).resolve(legacy);
+  }
+
+  private static Source read(Path file) {
+    MessageDigest digest = sha256();
+    List<JsonNodes> files = new ArrayList<>();
+    JsonNodes top = parse(file, digest).requireObject(TOP);
+    collectFiles(file, top, files, digest, new HashSet<>());
+    return new Source(file, top, files, HexFormat.of().formatHex(digest.digest()));
+  }
+
+  /**
+   * The parsed files of one character (includes first, the top file last), resolvable for any set of legacy
+   * switches; resolutions are cached, so episodes can ask for their variant cheaply.
+   */
+  static final class Source {
+    private final Path file;
+    private final JsonNodes top;
+    private final List<JsonNodes> files;
+    private final String hash;
+    private final Map<Set<Legacy>, CharacterSpec> cache = new java.util.concurrent.ConcurrentHashMap<>();
+
+    Source(Path file, JsonNodes top, List<JsonNodes> files, String hash) {
+      this.file = file;
+      this.top = top;
+      this.files = files;
+      this.hash = hash;
+    }
+
+    CharacterSpec resolve(Set<Legacy> legacy) {
+      return cache.computeIfAbsent(Set.copyOf(legacy), l -> new CharacterLoader(l).build(this));
+    }
+  }
+
+  /** Collected parts of one character and everything it includes, in build order (includes first). */
+  private static final class Parts {
+    final List<BodySpec> bodies = new ArrayList<>();
+    final List<JsonNodes> bodyNodes = new ArrayList<>();
+    final List<JointSpec> joints = new ArrayList<>();
+    final List<JsonNodes> jointNodes = new ArrayList<>();
+    final List<ControllerSpec> controllers = new ArrayList<>();
+    final List<JsonNodes> controllerNodes = new ArrayList<>();
+  }
+
+  private CharacterSpec build(Source src) {
+    Parts parts = new Parts();
+    for (JsonNodes f : src.files) {
+      collect(f, parts);
+    }
+    JsonNodes top = src.top;
+    String id = top.text("id");
+    String root = top.text("root");
+    validate(parts);
+    if (parts.bodies.stream().noneMatch(b -> b.name().equals(root))) {
+      throw top.get("root").error("unknown body '" + root + "'");
+    }
+    List<Integer> unused = new ArrayList<>();
+    if (top.has("originalUnusedSlots")) {
+      for (JsonNodes n : top.get("originalUnusedSlots").elements()) {
+        unused.add((int) n.asDouble());
+      }
+    }
+    ParameterLayout layout = layout(parts, unused);
+    List<ExperimentSpec> experiments = new ArrayList<>();
+    Set<String> names = new HashSet<>();
+    for (JsonNodes e : top.get("experiments").elements()) {
+      ExperimentSpec x = experiment(overridden(e, EXPERIMENT));
+      if (!names.add(x.name())) {
+        throw e.error("duplicate experiment name '" + x.name() + "'");
+      }
+      experiments.add(x);
+    }
+    if (!names.contains(ExperimentSpec.DEFAULT)) {
+      throw top.get("experiments").error("needs one experiment named 'default'");
+    }
+    return new CharacterSpec(id, top.text("description", ""), src.file, src.hash, root, parts.bodies,
+        parts.joints, parts.controllers, layout, experiments, legacy, src::resolve);
+  }
+
+  private static JsonNodes parse(Path file, MessageDigest digest) {
+    String name = file.getFileName().toString();
+    byte[] bytes;
+    try {
+      bytes = Files.readAllBytes(file);
+    } catch (NoSuchFileException e) {
+      throw new InputException(file + ": no such file");
+    } catch (IOException e) {
+      throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
+    }
+    digest.update(bytes);
+    try {
+      return new JsonNodes(name, "", JSON.readTree(bytes));
+    } catch (JsonProcessingException e) {
+      JsonLocation loc = e.getLocation();
+      String where = loc == null ? "" : ":" + loc.getLineNr() + ":" + loc.getColumnNr();
+      throw new InputException(name + where + ": invalid JSON (" + e.getOriginalMessage() + ")");
+    } catch (IOException e) {
+      throw new InputException(name + ": cannot read (" + e.getMessage() + ")");
+    }
+  }
+
+  /** Every file in build order: each file's includes (recursively) before the file itself. */
+  private static void collectFiles(Path file, JsonNodes node, List<JsonNodes> out, MessageDigest digest,
+      Set<Path> visiting) {
+    Path real = file.toAbsolutePath().normalize();
+    if (!visiting.add(real)) {
+      throw node.error("includes itself (cycle through " + file.getFileName() + ")");
+    }
+    if (node.has("include")) {
+      for (JsonNodes inc : node.get("include").elements()) {
+        if (!inc.node().isTextual()) {
+          throw inc.error("must be a file name relative to this file");
+        }
+        Path partFile = file.resolveSibling(inc.node().asText());
+        if (!Files.isRegularFile(partFile)) {
+          throw inc.error("included file " + partFile + " does not exist");
+        }
+        JsonNodes part = parse(partFile, digest).requireObject(PART);
+        collectFiles(partFile, part, out, digest, visiting);
+      }
+    }
+    out.add(node);
+    visiting.remove(real);
+  }
+
+  private void collect(JsonNodes node, Parts parts) {
+    if (node.has("bodies")) {
+      for (JsonNodes b : node.get("bodies").elements()) {
+        JsonNodes o = overridden(b, BODY);
+        parts.bodies.add(body(o));
+        parts.bodyNodes.add(o);
+      }
+    }
+    if (node.has("joints")) {
+      for (JsonNodes j : node.get("joints").elements()) {
+        JsonNodes o = overridden(j, JOINT);
+        parts.joints.add(joint(o));
+        parts.jointNodes.add(o);
+      }
+    }
+    if (node.has("controllers")) {
+      for (JsonNodes c : node.get("controllers").elements()) {
+        JsonNodes o = overridden(c, CONTROLLER);
+        parts.controllers.add(controller(o));
+        parts.controllerNodes.add(o);
+      }
+    }
+  }
+
+  /** The object with the overrides of every active legacy switch applied, and its "legacy" field removed. */
+  private JsonNodes overridden(JsonNodes n, Set<String> allowed) {
+    n.requireObject(allowed);
+    if (!n.has("legacy")) {
+      return n;
+    }
+    JsonNodes overrides = n.get("legacy");
+    if (!overrides.node().isObject()) {
+      throw overrides.error("must be an object of switch name -> field overrides");
+    }
+    ObjectNode copy = ((ObjectNode) n.node()).deepCopy();
+    copy.remove("legacy");
+    for (Iterator<Map.Entry<String, JsonNode>> it = overrides.node().fields(); it.hasNext(); ) {
+      Map.Entry<String, JsonNode> e = it.next();
+      Legacy sw;
+      try {
+        sw = Legacy.byId(e.getKey());
+      } catch (InputException ex) {
+        throw new JsonNodes(n.file(), overrides.childPath(e.getKey()), null).error(ex.getMessage());
+      }
+      JsonNodes o = new JsonNodes(n.file(), overrides.childPath(e.getKey()), e.getValue());
+      Set<String> fields = new HashSet<>(allowed);
+      fields.remove("legacy");
+      o.requireObject(fields);
+      if (legacy.contains(sw)) {
+        copy.setAll((ObjectNode) e.getValue());
+      }
+    }
+    return new JsonNodes(n.file(), n.path(), copy);
+  }
+
+  private static BodySpec body(JsonNodes b) {
+    String name = b.text("name");
+    int kinds = (b.has("box") ? 1 : 0) + (b.has("polygon") ? 1 : 0) + (b.has("circle") ? 1 : 0);
+    if (kinds != 1) {
+      throw b.error("needs exactly one shape: box, polygon or circle");
+    }
+    ShapeSpec shape;
+    if (b.has("box")) {
+      JsonNodes box = b.get("box");
+      Point size = box.point();
+      if (!(size.x() > 0 && size.y() > 0)) {
+        throw box.error("width and height must be > 0, were " + size.x() + ", " + size.y());
+      }
+      shape = new ShapeSpec.Box(size.x(), size.y());
+    } else if (b.has("circle")) {
+      shape = new ShapeSpec.Circle(b.positive("circle"));
+    } else {
+      shape = polygon(b.get("polygon"));
+    }
+    double density = b.positive("density");
+    String color = b.text("color", null);
+    if (color != null && !color.matches("#[0-9a-fA-F]{6}")) {
+      throw b.get("color").error("must be #rrggbb, was " + color);
+    }
+    Point pos = b.has("position") ? b.get("position").point() : Point.ORIGIN;
+    return new BodySpec(name, shape, pos, b.number("angle", 0), density, color);
+  }
+
+  /** A convex polygon with 3 to 8 vertices; clockwise input is reversed to counter-clockwise. */
+  private static ShapeSpec.Polygon polygon(JsonNodes p) {
+    List<Point> v = new ArrayList<>();
+    for (JsonNodes e : p.elements()) {
+      v.add(e.point());
+    }
+    if (v.size() < 3 || v.size() > ShapeSpec.MAX_VERTICES) {
+      throw p.error("needs 3 to " + ShapeSpec.MAX_VERTICES + " vertices, has " + v.size());
+    }
+    ShapeSpec.Polygon poly = new ShapeSpec.Polygon(v);
+    if (poly.area() < 0) {
+      v = new ArrayList<>(v);
+      java.util.Collections.reverse(v);
+      poly = new ShapeSpec.Polygon(v);
+    }
+    int n = v.size();
+    for (int i = 0; i < n; i++) {
+      Point a = v.get(i);
+      Point b = v.get((i + 1) % n);
+      Point c = v.get((i + 2) % n);
+      double cross = (b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x());
+      if (cross <= 1e-12) {
+        throw p.error("is not strictly convex (at vertex " + ((i + 1) % n) + ")");
+      }
+    }
+    return poly;
+  }
+
+  private static JointSpec joint(JsonNodes j) {
+    Double lower = null;
+    Double upper = null;
+    if (j.has("limits")) {
+      JsonNodes l = j.get("limits");
+      Point lim = l.point();
+      if (lim.x() > lim.y()) {
+        throw l.error("lower limit must be <= upper, were " + lim.x() + ", " + lim.y());
+      }
+      lower = lim.x();
+      upper = lim.y();
+    }
+    int copies = j.integer("copies", 1, 1);
+    if (copies > 2) {
+      throw j.get("copies").error("must be 1 or 2, was " + copies);
+    }
+    return new JointSpec(j.text("name"), j.text("parent"), j.text("child"), j.get("anchor").point(), lower,
+        upper, copies);
+  }
+
+  private static ControllerSpec controller(JsonNodes c) {
+    String joint = c.text("joint");
+    boolean traj = c.has("trajectory");
+    if (traj == c.has("motor")) {
+      throw c.error("needs exactly one of trajectory or motor");
+    }
+    ControllerSpec.Kind kind = traj ? ControllerSpec.Kind.TRAJECTORY : ControllerSpec.Kind.MOTOR;
+    JsonNodes basisNode = c.get(traj ? "trajectory" : "motor").requireObject(BASIS);
+    BasisSpec basis = basis(basisNode, kind);
+    double maxTorque = kind == ControllerSpec.Kind.MOTOR ? basisNode.positive("maxTorque") : 0;
+    if (kind == ControllerSpec.Kind.TRAJECTORY && basisNode.has("maxTorque")) {
+      throw basisNode.get("maxTorque").error("only torque motors have a torque limit (PD torques are unlimited)");
+    }
+    String phaseJoint = null;
+    if (c.has("phase")) {
+      JsonNodes ph = c.get("phase");
+      if (ph.node().isTextual() && ph.node().asText().equals("time")) {
+        phaseJoint = null;
+      } else if (ph.node().isObject()) {
+        phaseJoint = ph.requireObject(Set.of("joint")).text("joint");
+      } else {
+        throw ph.error("must be \"time\" or {\"joint\": \"<joint name>\"}");
+      }
+    }
+    if (kind == ControllerSpec.Kind.MOTOR && (c.has("kp") || c.has("kd"))) {
+      throw c.error("kp and kd belong to trajectory controllers, not motors");
+    }
+    double kp = kind == ControllerSpec.Kind.TRAJECTORY ? c.nonNegative("kp", Double.NaN) : 0;
+    double kd = kind == ControllerSpec.Kind.TRAJECTORY ? c.nonNegative("kd", Double.NaN) : 0;
+    if (Double.isNaN(kp) || Double.isNaN(kd)) {
+      throw c.error("a trajectory controller needs kp and kd");
+    }
+    return new ControllerSpec(joint, kind, c.text("params", joint), basis, phaseJoint, kp, kd, maxTorque,
+        c.number("phaseShift", 0), c.number("meanShift", 0), c.bool("reaction", true), c.bool("passive", false));
+  }
+
+  private static BasisSpec basis(JsonNodes b, ControllerSpec.Kind kind) {
+    String t = b.text("type");
+    BasisSpec.Type type =
+        switch (t) {
+          case "sine" -> BasisSpec.Type.SINE;
+          case "polynomial" -> BasisSpec.Type.POLYNOMIAL;
+          case "gaussian" -> BasisSpec.Type.GAUSSIAN;
+          default -> throw b.get("type").error("must be sine, polynomial or gaussian, was '" + t + "'");
+        };
+    if (type == BasisSpec.Type.GAUSSIAN && kind == ControllerSpec.Kind.TRAJECTORY) {
+      throw b.get("type").error("gaussian is a torque motor basis (eq. 3); trajectories are sine or polynomial");
+    }
+    if (type == BasisSpec.Type.POLYNOMIAL && kind == ControllerSpec.Kind.MOTOR) {
+      throw b.get("type").error("polynomial is a trajectory basis (eq. 6); motors are gaussian or sine");
+    }
+    int terms;
+    if (type == BasisSpec.Type.POLYNOMIAL) {
+      if (b.has("terms")) {
+        throw b.get("terms").error("a polynomial has a degree, not terms");
+      }
+      terms = b.integer("degree", -1, 0);
+      if (terms < 0) {
+        throw b.error("a polynomial needs its degree");
+      }
+    } else {
+      terms = b.integer("terms", -1, 1);
+      if (terms < 1) {
+        throw b.error("needs the number of terms");
+      }
+    }
+    Map<String, Mapping> maps = new LinkedHashMap<>();
+    BasisSpec probe = new BasisSpec(type, terms, Map.of());
+    Set<String> keys = new HashSet<>(probe.allSlots());
+    probe.allSlots().forEach(s -> keys.add(BasisSpec.kind(s)));
+    if (b.has("map")) {
+      JsonNodes m = b.get("map").requireObject(keys);
+      for (Iterator<String> it = m.node().fieldNames(); it.hasNext(); ) {
+        String k = it.next();
+        maps.put(k, mapping(m.get(k)));
+      }
+    }
+    return new BasisSpec(type, terms, maps);
+  }
+
+  private static Mapping mapping(JsonNodes m) {
+    m.requireObject(MAPPING);
+    if (m.has("fixed")) {
+      if (m.node().size() != 1) {
+        throw m.error("a fixed value takes no scale, offset, abs or floor");
+      }
+      return Mapping.fixedAt(m.get("fixed").asDouble());
+    }
+    return new Mapping(null, m.number("scale", 1), m.number("offset", 0), m.bool("abs", false),
+        m.number("floor", Double.NEGATIVE_INFINITY));
+  }
+
+  private static ExperimentSpec experiment(JsonNodes e) {
+    double w1 = 10, w2 = 0, w3 = 1, w4 = 1; // the original fitness function's defaults (facts section 6)
+    if (e.has("weights")) {
+      JsonNodes w = e.get("weights").requireObject(WEIGHTS);
+      w1 = w.nonNegative("speed", 0);
+      w2 = w.nonNegative("displacement", 0);
+      w3 = w.nonNegative("energy", 0);
+      w4 = w.nonNegative("orientation", 0);
+    }
+    int iterations = e.integer("iterations", 100, 1);
+    int population = e.integer("population", 0, 0);
+    if (population == 1) {
+      throw e.get("population").error("must be 0 (default) or >= 2, was 1");
+    }
+    return new ExperimentSpec(e.text("name"), e.text("description", ""), e.has("seconds") ? e.positive("seconds") : 5,
+        e.number("goalSpeed", 0.2), e.number("goalDisplacement", 0), w1, w2, w3, w4,
+        e.nonNegative("orientationThreshold", 0.1 * Math.PI), iterations, e.number("stopCost", 0),
+        e.integer("printEvery", 10, 1), population, e.has("sigma") ? e.positive("sigma") : 0.2,
+        e.number("initialValue", 0.05));
+  }
+
+  /** Cross-checks: unique names, joints between known bodies, one controller per known joint. */
+  private static void validate(Parts p) {
+    Map<String, Integer> bodies = new HashMap<>();
+    for (int i = 0; i < p.bodies.size(); i++) {
+      if (bodies.put(p.bodies.get(i).name(), i) != null) {
+        throw p.bodyNodes.get(i).error("duplicate body name '" + p.bodies.get(i).name() + "'");
+      }
+    }
+    if (p.bodies.isEmpty()) {
+      throw new InputException("character has no bodies");
+    }
+    Set<String> joints = new HashSet<>();
+    for (int i = 0; i < p.joints.size(); i++) {
+      JointSpec j = p.joints.get(i);
+      JsonNodes n = p.jointNodes.get(i);
+      if (!joints.add(j.name())) {
+        throw n.error("duplicate joint name '" + j.name() + "'");
+      }
+      if (!bodies.containsKey(j.parent())) {
+        throw n.get("parent").error("unknown body '" + j.parent() + "'");
+      }
+      if (!bodies.containsKey(j.child())) {
+        throw n.get("child").error("unknown body '" + j.child() + "'");
+      }
+      if (j.parent().equals(j.child())) {
+        throw n.error("parent and child are the same body '" + j.parent() + "'");
+      }
+    }
+    Set<String> driven = new HashSet<>();
+    for (int i = 0; i < p.controllers.size(); i++) {
+      ControllerSpec c = p.controllers.get(i);
+      JsonNodes n = p.controllerNodes.get(i);
+      if (!joints.contains(c.joint())) {
+        throw n.get("joint").error("unknown joint '" + c.joint() + "'");
+      }
+      if (!driven.add(c.joint())) {
+        throw n.get("joint").error("joint '" + c.joint() + "' already has a controller");
+      }
+      if (c.phaseJoint() != null && !joints.contains(c.phaseJoint())) {
+        throw n.get("phase").error("unknown joint '" + c.phaseJoint() + "'");
+      }
+    }
+  }
+
+  /** Slots of every parameter block in order of first use; shared blocks must have the same slots. */
+  private static ParameterLayout layout(Parts p, List<Integer> unused) {
+    List<String> names = new ArrayList<>();
+    Map<String, List<String>> blocks = new LinkedHashMap<>();
+    for (int i = 0; i < p.controllers.size(); i++) {
+      ControllerSpec c = p.controllers.get(i);
+      List<String> slots = c.basis().freeSlots();
+      List<String> seen = blocks.get(c.block());
+      if (seen == null) {
+        blocks.put(c.block(), slots);
+        slots.forEach(s -> names.add(c.block() + "." + s));
+      } else if (!seen.equals(slots)) {
+        throw p.controllerNodes.get(i).error("shares parameter block '" + c.block()
+            + "' but its optimized slots " + slots + " differ from " + seen);
+      }
+    }
+    int originalSize = names.size() + unused.size();
+    for (int u : unused) {
+      if (u < 0 || u >= originalSize) {
+        throw new InputException("originalUnusedSlots: index " + u + " outside 0.." + (originalSize - 1));
+      }
+    }
+    return new ParameterLayout(names, unused.stream().sorted().distinct().toList());
+  }
+
+  private static MessageDigest sha256() {
+    try {
+      return MessageDigest.getInstance("SHA-256");
+    } catch (NoSuchAlgorithmException e) {
+      throw new IllegalStateException(e);
+    }
+  }
+}

@@ -1,0 +1,88 @@
+package org.swim2d.control.spec;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Optional;
+import java.util.Set;
+import java.util.function.Function;
+import java.util.stream.Collectors;
+import org.swim2d.control.InputException;
+import org.swim2d.control.Legacy;
+import org.swim2d.control.ParameterLayout;
+
+/**
+ * A creature as data, validated: bodies, joints, one controller per actuated joint, the parameter layout and the
+ * named experiments. Built into a world by {@link org.swim2d.control.Swimmer}.
+ *
+ * @param id the character's name ({@code tadpole}); the file is {@code characters/<id>.json}
+ * @param source the file it was read from
+ * @param contentHash SHA-256 of the file and the parts it includes, recorded with every optimization
+ * @param root the body whose motion the cost and statistics measure
+ * @param legacy the legacy switches whose overrides this spec has applied
+ * @param variants the same character for another set of legacy switches (cached)
+ */
+public record CharacterSpec(
+    String id,
+    String description,
+    Path source,
+    String contentHash,
+    String root,
+    List<BodySpec> bodies,
+    List<JointSpec> joints,
+    List<ControllerSpec> controllers,
+    ParameterLayout layout,
+    List<ExperimentSpec> experiments,
+    Set<Legacy> legacy,
+    Function<Set<Legacy>, CharacterSpec> variants) {
+  public CharacterSpec {
+    legacy = Set.copyOf(legacy);
+    bodies = List.copyOf(bodies);
+    joints = List.copyOf(joints);
+    controllers = List.copyOf(controllers);
+    experiments = List.copyOf(experiments);
+  }
+
+  /** This character with the overrides of exactly {@code switches} applied (itself if they are the same). */
+  public CharacterSpec forLegacy(Set<Legacy> switches) {
+    return legacy.equals(switches) ? this : variants.apply(switches);
+  }
+
+  public int bodyIndex(String name) {
+    for (int i = 0; i < bodies.size(); i++) {
+      if (bodies.get(i).name().equals(name)) {
+        return i;
+      }
+    }
+    return -1;
+  }
+
+  public int jointIndex(String name) {
+    for (int i = 0; i < joints.size(); i++) {
+      if (joints.get(i).name().equals(name)) {
+        return i;
+      }
+    }
+    return -1;
+  }
+
+  public Optional<ExperimentSpec> findExperiment(String name) {
+    String n = name == null ? ExperimentSpec.DEFAULT : name;
+    return experiments.stream().filter(e -> e.name().equals(n)).findFirst();
+  }
+
+  /** The named experiment ({@code null} = default), or an InputException listing the valid names. */
+  public ExperimentSpec experiment(String name) {
+    return findExperiment(name)
+        .orElseThrow(
+            () ->
+                new InputException(
+                    "unknown experiment '" + name + "' for character " + id + " (valid: "
+                        + experiments.stream().map(ExperimentSpec::name).collect(Collectors.joining(", "))
+                        + ")"));
+  }
+
+  /** Parameter-file stem: {@code tadpole} for the default experiment, else {@code tadpole_highIters}. */
+  public String runName(ExperimentSpec e) {
+    return e.isDefault() ? id : id + "_" + e.name();
+  }
+}

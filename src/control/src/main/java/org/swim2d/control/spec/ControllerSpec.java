@@ -1,0 +1,39 @@
+package org.swim2d.control.spec;
+
+/**
+ * What drives one joint: a reference trajectory tracked by PD control (paper section 4.2) or a direct torque
+ * motor (section 4.1).
+ *
+ * @param joint the actuated joint
+ * @param kind trajectory (PD) or motor
+ * @param block name of the parameter block this controller reads; controllers naming the same block share its
+ *     values (the human's left limbs reuse the right side's)
+ * @param basis the trajectory's or motor's basis functions and parameter mappings
+ * @param phaseJoint joint whose angle is the phase (paper section 7.3), or null for time
+ * @param kp PD proportional gain, N·m/rad (trajectory only)
+ * @param kd PD damping, N·m·s/rad (trajectory only)
+ * @param maxTorque motor torque limit, N·m (motor only)
+ * @param phaseShift rad added to every sine term's phase (CRAWL's left limbs: pi)
+ * @param meanShift fraction of the period added to every Gaussian mean, modulo the period (CRAWL: 0.5)
+ * @param reaction false: the torque goes with the same sign to both bodies (the original's defect, only under
+ *     legacy {@code reaction-torque})
+ * @param passive true: no torque at all (the original's torque-motor humans, legacy {@code human-motors})
+ */
+public record ControllerSpec(
+    String joint,
+    Kind kind,
+    String block,
+    BasisSpec basis,
+    String phaseJoint,
+    double kp,
+    double kd,
+    double maxTorque,
+    double phaseShift,
+    double meanShift,
+    boolean reaction,
+    boolean passive) {
+  public enum Kind {
+    TRAJECTORY,
+    MOTOR
+  }
+}
