@@ -1,0 +1,42 @@
+package org.swim2d.optimize.io;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Optional;
+import java.util.OptionalDouble;
+
+/**
+ * The content of a parameter file: one value per slot of the character's layout, plus what the file's
+ * comment lines said about it ({@code character}, {@code experiment}, {@code cost}, ...; empty for a file in
+ * the original format).
+ *
+ * @param values one value per slot, in layout order, all finite
+ * @param metadata comment keys and values in file order
+ */
+public record ParameterSet(List<Double> values, Map<String, String> metadata) {
+  public ParameterSet {
+    values = List.copyOf(Objects.requireNonNull(values, "values"));
+    metadata = Collections.unmodifiableMap(new LinkedHashMap<>(Objects.requireNonNull(metadata, "metadata")));
+  }
+
+  /** The values as a fresh array, ready for a controller or a search's start vector. */
+  public double[] toArray() {
+    return values.stream().mapToDouble(Double::doubleValue).toArray();
+  }
+
+  public Optional<String> get(String key) {
+    return Optional.ofNullable(metadata.get(key));
+  }
+
+  /** The recorded cost, if the file has a parseable {@code cost} comment. */
+  public OptionalDouble cost() {
+    try {
+      return get("cost").map(c -> OptionalDouble.of(Double.parseDouble(c))).orElse(OptionalDouble.empty());
+    } catch (NumberFormatException e) {
+      return OptionalDouble.empty();
+    }
+  }
+}
