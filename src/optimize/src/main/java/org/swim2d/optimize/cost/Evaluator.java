@@ -1,0 +1,67 @@
+package org.swim2d.optimize.cost;
+
+import java.util.List;
+import org.swim2d.control.Episode;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.StepObserver;
+import org.swim2d.control.SwimStatistics;
+import org.swim2d.control.Swimmer;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+
+/**
+ * Runs one episode of a character and experiment for a parameter vector and scores it. Thread-safe: each call
+ * builds its own world, so evaluations may run in parallel and stay bit-identical.
+ *
+ * @param character the creature
+ * @param experiment cost weights, goals and episode length
+ * @param settings fluid, world stepping and legacy switches
+ */
+public record Evaluator(CharacterSpec character, ExperimentSpec experiment, EpisodeSettings settings) {
+  /** Cost of a simulation that blew up (NaN or runaway state): large, finite, never a crash. */
+  public static final double BLOW_UP_PENALTY = 1e12;
+
+  /** The episode this evaluator runs, not yet stepped (the GUI steps it frame by frame). */
+  public Episode newEpisode(double[] params) {
+    return Episode.of(character, params, settings);
+  }
+
+  /** Evaluates {@code params} over the experiment's episode length. */
+  public EpisodeResult evaluate(double[] params) {
+    return evaluate(params, experiment.seconds(), List.of());
+  }
+
+  /** Only the cost, for the optimizer. */
+  public double cost(double[] params) {
+    return evaluate(params).cost();
+  }
+
+  /**
+   * Evaluates {@code params} for {@code seconds} (any length; the experiment's own is the cost's usual window),
+   * with extra observers such as a trace writer.
+   */
+  public EpisodeResult evaluate(double[] params, double seconds, List<StepObserver> extra) {
+    Episode e = newEpisode(params);
+    CostFunction cost = new CostFunction(experiment);
+    SwimStatistics stats = new SwimStatistics();
+    e.observe(cost).observe(stats);
+    extra.forEach(e::observe);
+    e.run(Episode.stepsFor(seconds, e.dt()));
+    return result(e, cost, stats);
+  }
+
+  /** The result of an episode observed by {@code cost} and {@code stats} so far (the GUI's HUD uses this). */
+  public static EpisodeResult result(Episode e, CostFunction cost, SwimStatistics stats) {
+    Swimmer s = e.swimmer();
+    CostTerms terms = cost.terms(e);
+    boolean blown = e.blownUp();
+    double total = terms.total();
+    if (blown || !Double.isFinite(total)) {
+      blown = true;
+      total = BLOW_UP_PENALTY;
+    }
+    return new EpisodeResult(total, terms, stats.seconds(), stats.steps(), stats.meanSpeed(),
+        s.root().getPosition().x - s.startX(), s.root().getPosition().y, s.root().getAngle(),
+        stats.maxAngleDeviation(), stats.minWindowSpeed(), stats.maxDepth(), stats.energy(), blown);
+  }
+}
