@@ -144,7 +144,9 @@ public final class FluidController {
       if (m == 0) {
         return;
       }
-      area = Submerged.areaAndCentroid(chainX, chainY, m, centroid);
+      // JBox2D's sine table leaves the rotation slightly off orthonormal (det = c^2 + s^2, not 1): the world
+      // outline is the body's scaled by det. The original clips in the body frame, which gives the true area.
+      area = Submerged.areaAndCentroid(chainX, chainY, m, centroid) / (c * c + s * s);
       cx = centroid[0];
       cy = centroid[1];
     } else if (shape.getType() == ShapeType.CIRCLE) {

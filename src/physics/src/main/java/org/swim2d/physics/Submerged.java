@@ -132,7 +132,7 @@ public final class Submerged {
    */
   public static double circleWetArea(double r, double h) {
     double c = clamp(h, r);
-    return r * r * StrictMath.acos(-c / r) + c * Math.sqrt(r * r - c * c);
+    return r * r * StrictMath.acos(-c / r) + c * Math.sqrt((r - c) * (r + c));
   }
 
   /**
@@ -145,7 +145,7 @@ public final class Submerged {
     if (area <= 0) {
       return -r;
     }
-    double halfChord = Math.sqrt(r * r - c * c);
+    double halfChord = Math.sqrt((r - c) * (r + c));
     return -2.0 / 3.0 * halfChord * halfChord * halfChord / area;
   }
 
@@ -177,7 +177,7 @@ public final class Submerged {
     double half = StrictMath.asin(h / r); // the arc runs from pi - half to 2 pi + half
     double start = Math.PI - half;
     double step = (Math.PI + 2 * half) / chords;
-    double halfChord = Math.sqrt(r * r - h * h);
+    double halfChord = Math.sqrt((r - h) * (r + h));
     chainX[0] = cx - halfChord;
     chainY[0] = surface;
     for (int k = 1; k < chords; k++) {
