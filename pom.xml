@@ -16,6 +16,7 @@
     <module>src/physics</module>
     <module>src/control</module>
     <module>src/optimize</module>
+    <module>src/gui</module>
   </modules>
 
   <properties>
