@@ -1,0 +1,201 @@
+package org.swim2d.optimize.run;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.ZoneOffset;
+import java.time.ZonedDateTime;
+import java.util.List;
+import java.util.Map;
+import java.util.stream.IntStream;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.swim2d.control.InputException;
+import org.swim2d.control.ParameterLayout;
+import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.search.Cancellation;
+import org.swim2d.optimize.search.CmaesSearch;
+import org.swim2d.optimize.search.GenerationStats;
+import org.swim2d.optimize.search.HistoryRecorder;
+import org.swim2d.optimize.search.SearchListener;
+import org.swim2d.optimize.search.SearchResult;
+import org.swim2d.optimize.search.SearchSettings;
+import org.swim2d.optimize.search.StopReason;
+
+class RunDirectoryTest {
+  private static final ParameterLayout LAYOUT =
+      ParameterLayout.of(IntStream.range(0, 3).mapToObj(i -> "p" + i).toList());
+  private static final Objective3 SPHERE = new Objective3();
+
+  @TempDir Path dir;
+
+  /** Sphere around 0.3, in a named class so the test reads as data. */
+  private static final class Objective3 implements org.swim2d.optimize.search.Objective {
+    @Override
+    public double cost(double[] x) {
+      double s = 0;
+      for (double v : x) {
+        s += (v - 0.3) * (v - 0.3);
+      }
+      return s;
+    }
+  }
+
+  @Test
+  void writesAFolderThatReadsBack() throws IOException {
+    SearchSettings settings = SearchSettings.original(30, SearchSettings.NO_STOP_COST).withRestarts(2)
+        .withSeed(-7).withThreads(2);
+    HistoryRecorder history = new HistoryRecorder();
+    RunTimes.Clock clock = RunTimes.start();
+    SearchResult result = new CmaesSearch(settings, 3).run(SPHERE, history, new Cancellation(), List.of());
+    RunSubject subject = new RunSubject("tadpole", "characters/tadpole.json", "sha256:abc", "highIters", 3,
+        Map.of("fluid", Map.of("density", 1.1, "drag", 0.7), "legacy", List.of()));
+    Map<String, Double> terms = Map.of("speed", 0.0, "displacement", result.bestCost(), "energy", 0.0,
+        "orientation", 0.0);
+    RunInfo info = RunInfo.of(subject, settings, result, terms, clock.stop());
+
+    RunDirectory run = RunDirectory.create(dir.resolve("runs/tadpole_highIters-x"));
+    run.writeParams(LAYOUT, result.bestVector(), ParameterFile.metadata("tadpole", "highIters", result.bestCost()));
+    run.writeHistory(history.rows());
+    run.writeRunInfo(info);
+    run.writePlot(history.rows(), "tadpole highIters");
+
+    try (Stream<Path> files = Files.list(run.folder())) {
+      assertEquals(List.of("convergence.png", "history.csv", "params.csv", "run.json"),
+          files.map(p -> p.getFileName().toString()).sorted().toList(), "no temporary files left");
+    }
+    RunInfo back = RunDirectory.readRunInfo(run.folder());
+    assertEquals(info, back);
+    assertEquals(result.completedRestarts(), RunDirectory.readCompletedRestarts(run.folder()));
+    assertEquals(history.rows(), RunDirectory.readHistory(run.folder()));
+    assertEquals(result.bestCost(), back.outcome().bestCost());
+    assertEquals(result.evaluations(), back.outcome().evaluations());
+    assertEquals(-7, back.settings().seed());
+    assertEquals(SearchSettings.NO_STOP_COST, back.settings().stopCost());
+    assertEquals(0, back.outcome().penalisedEvaluations());
+    assertFalse(back.outcome().interrupted());
+    assertTrue(back.times().wallSeconds() >= 0);
+    assertNotNull(back.versions().get("swim2d"));
+    assertEquals("3.6.1", back.versions().get("commons-math3"));
+    assertFalse(back.versions().get("swim2d").contains("${"), "resource filtering ran");
+
+    double[] params = ParameterFile.read(run.file(RunDirectory.PARAMS), LAYOUT).toArray();
+    assertEquals(result.restarts().get(result.best().orElseThrow().restart()).bestX(),
+        java.util.Arrays.stream(params).boxed().toList());
+
+    BufferedImage png = ImageIO.read(run.file(RunDirectory.PLOT).toFile());
+    assertEquals(ConvergencePlot.WIDTH, png.getWidth());
+    assertEquals(ConvergencePlot.HEIGHT, png.getHeight());
+
+    String json = RunDirectory.toJson(info);
+    for (String key : List.of("\"characterHash\" : \"sha256:abc\"", "\"experiment\" : \"highIters\"",
+        "\"seed\" : -7", "\"interrupted\" : false", "\"penalisedEvaluations\"", "\"cpuSeconds\"",
+        "\"startTime\"", "\"restarts\"", "\"covariance\" : \"DIAGONAL\"", "\"bestTerms\"")) {
+      assertTrue(json.contains(key), key + " in\n" + json);
+    }
+  }
+
+  @Test
+  void resumeFromAFolderOfAnInterruptedRun() {
+    SearchSettings settings = SearchSettings.original(20, SearchSettings.NO_STOP_COST).withRestarts(3).withThreads(1);
+    CmaesSearch search = new CmaesSearch(settings, 3);
+    Cancellation cancel = new Cancellation();
+    HistoryRecorder history = new HistoryRecorder();
+    SearchListener stopInRestart1 = SearchListener.all(history, new SearchListener() {
+      @Override
+      public void onGeneration(GenerationStats g) {
+        if (g.restart() == 1 && g.generation() == 5) {
+          cancel.cancel();
+        }
+      }
+    });
+    SearchResult partial = search.run(SPHERE, stopInRestart1, cancel, List.of());
+    RunDirectory run = RunDirectory.create(dir.resolve("r"));
+    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), settings, partial,
+        Map.of(), RunTimes.start().stop()));
+    run.writeHistory(history.rows());
+    assertTrue(RunDirectory.readRunInfo(run.folder()).outcome().interrupted());
+    assertEquals(StopReason.INTERRUPTED, RunDirectory.readRunInfo(run.folder()).outcome().restarts().get(1).stop());
+
+    List<org.swim2d.optimize.search.RestartResult> done = RunDirectory.readCompletedRestarts(run.folder());
+    assertEquals(List.of(0), done.stream().map(r -> r.restart()).toList());
+    HistoryRecorder resumedHistory = HistoryRecorder.resuming(RunDirectory.readHistory(run.folder()), done);
+    SearchResult resumed = search.run(SPHERE, resumedHistory, new Cancellation(), done);
+
+    HistoryRecorder fullHistory = new HistoryRecorder();
+    SearchResult full = search.run(SPHERE, fullHistory, new Cancellation(), List.of());
+    assertEquals(full, resumed);
+    assertEquals(withoutTimes(fullHistory.rows()), withoutTimes(resumedHistory.rows()));
+  }
+
+  @Test
+  void emptyOrCancelledRunsStillWriteAPlotAndRecord() throws IOException {
+    Cancellation cancel = new Cancellation();
+    cancel.cancel();
+    SearchSettings settings = SearchSettings.original(5, 0);
+    SearchResult nothing = new CmaesSearch(settings, 2).run(SPHERE, SearchListener.NONE, cancel, List.of());
+    RunDirectory run = RunDirectory.create(dir.resolve("empty"));
+    run.writePlot(List.of(), "nothing");
+    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", null, null, null, 2, null), settings, nothing, Map.of(),
+        RunTimes.start().stop()));
+    assertNotNull(ImageIO.read(run.file(RunDirectory.PLOT).toFile()));
+    RunInfo back = RunDirectory.readRunInfo(run.folder());
+    assertNull(back.outcome().bestCost());
+    assertTrue(back.outcome().interrupted());
+  }
+
+  @Test
+  void negativeCostsPlotOnALinearAxis() throws IOException {
+    List<GenerationStats> rows = List.of(new GenerationStats(0, 0, 1, -1, -1, 0.2, 0),
+        new GenerationStats(0, 1, 10, -2, -1.5, 0.2, 0.1));
+    assertFalse(ConvergencePlot.chart(rows, "t").getStyler().isYAxisLogarithmic());
+    assertTrue(ConvergencePlot.chart(List.of(new GenerationStats(0, 0, 1, 3, 3, 0.2, 0)), "t")
+        .getStyler().isYAxisLogarithmic());
+    RunDirectory.create(dir).writePlot(rows, "negative");
+    assertNotNull(ImageIO.read(dir.resolve(RunDirectory.PLOT).toFile()));
+  }
+
+  @Test
+  void defaultFolderNames() throws IOException {
+    ZonedDateTime t = ZonedDateTime.of(2026, 12, 13, 9, 5, 7, 0, ZoneOffset.UTC);
+    Path runs = dir.resolve("runs");
+    assertEquals(runs.resolve("tadpole_highIters-20261213-090507"),
+        RunDirectory.defaultFolder(runs, "tadpole", "highIters", t));
+    Path first = RunDirectory.defaultFolder(runs, "paddle", null, t);
+    assertEquals(runs.resolve("paddle-20261213-090507"), first);
+    Files.createDirectories(first);
+    assertEquals(runs.resolve("paddle-20261213-090507-2"), RunDirectory.defaultFolder(runs, "paddle", null, t));
+    assertEquals(runs.resolve("my_fish-20261213-090507"), RunDirectory.defaultFolder(runs, "my fish", "", t));
+  }
+
+  @Test
+  void badRunFolders() throws IOException {
+    Path missing = dir.resolve("nope");
+    InputException e = assertThrows(InputException.class, () -> RunDirectory.readCompletedRestarts(missing));
+    assertEquals(missing.resolve("run.json") + ": file not found (is " + missing + " a run folder?)", e.getMessage());
+    Path broken = Files.createDirectories(dir.resolve("broken"));
+    Files.writeString(broken.resolve("run.json"), "{\"format\": \"swim2d-run/1\", \"subject\": 3");
+    e = assertThrows(InputException.class, () -> RunDirectory.readRunInfo(broken));
+    assertTrue(e.getMessage().startsWith(broken.resolve("run.json") + ": cannot read the run record ("),
+        e.getMessage());
+    assertFalse(e.getMessage().contains("\n"));
+    Path file = Files.writeString(dir.resolve("afile"), "x");
+    e = assertThrows(InputException.class, () -> RunDirectory.create(file));
+    assertEquals(file + ": exists and is not a folder", e.getMessage());
+  }
+
+  private static List<List<Object>> withoutTimes(List<GenerationStats> rows) {
+    return rows.stream().map(g -> List.<Object>of(g.restart(), g.generation(), g.evaluations(), g.best(),
+        g.median(), g.sigma())).toList();
+  }
+}
