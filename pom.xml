@@ -17,6 +17,7 @@
     <module>src/control</module>
     <module>src/optimize</module>
     <module>src/gui</module>
+    <module>src/bench</module>
   </modules>
 
   <properties>
