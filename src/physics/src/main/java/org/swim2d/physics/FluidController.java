@@ -77,15 +77,16 @@ public final class FluidController {
       bodies = Arrays.copyOf(bodies, 2 * bodies.length);
     }
     bodies[bodyCount++] = body;
+    // Reserve the records for the worst case of every registered fixture wet, so apply() never grows them.
     int fixtures = 0;
     for (int i = 0; i < bodyCount; i++) {
       for (Fixture f = bodies[i].getFixtureList(); f != null; f = f.getNext()) {
         fixtures++;
       }
     }
-    pieces.ensureRoom(fixtures, fixtures * MAX_CHAIN);
-    drag.ensureRoom(fixtures * MAX_SAMPLES);
-    lift.ensureRoom(fixtures * MAX_SAMPLES);
+    pieces.reserve(fixtures, fixtures * MAX_CHAIN);
+    drag.reserve(fixtures * MAX_SAMPLES);
+    lift.reserve(fixtures * MAX_SAMPLES);
   }
 
   /** Unregisters a body (call before destroying it in the world); unknown bodies are ignored. */
@@ -165,6 +166,7 @@ public final class FluidController {
       return; // edges and chains enclose no fluid
     }
 
+    // No-ops unless a fixture was added to a body after it was registered.
     pieces.ensureRoom(1, m);
     drag.ensureRoom(2 * (m - 1));
     lift.ensureRoom(2 * (m - 1));

@@ -20,13 +20,17 @@ final class ForceSamples {
 
   /** Makes room for {@code more} samples beyond the current count. */
   void ensureRoom(int more) {
-    int needed = count + more;
-    if (needed > pointX.length) {
-      int capacity = Math.max(needed, 2 * pointX.length);
-      pointX = Arrays.copyOf(pointX, capacity);
-      pointY = Arrays.copyOf(pointY, capacity);
-      forceX = Arrays.copyOf(forceX, capacity);
-      forceY = Arrays.copyOf(forceY, capacity);
+    reserve(count + more);
+  }
+
+  /** Makes room for {@code capacity} samples in all. */
+  void reserve(int capacity) {
+    if (capacity > pointX.length) {
+      int grown = Math.max(capacity, 2 * pointX.length);
+      pointX = Arrays.copyOf(pointX, grown);
+      pointY = Arrays.copyOf(pointY, grown);
+      forceX = Arrays.copyOf(forceX, grown);
+      forceY = Arrays.copyOf(forceY, grown);
     }
   }
 

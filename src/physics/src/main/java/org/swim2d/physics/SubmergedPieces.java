@@ -30,25 +30,28 @@ final class SubmergedPieces {
     vertices = 0;
   }
 
-  /** Makes room for {@code morePieces} pieces with {@code moreVertices} vertices in all. */
+  /** Makes room for {@code morePieces} pieces with {@code moreVertices} vertices in all, beyond the current ones. */
   void ensureRoom(int morePieces, int moreVertices) {
-    int pieces = count + morePieces;
+    reserve(count + morePieces, vertices + moreVertices);
+  }
+
+  /** Makes room for {@code pieces} pieces with {@code points} vertices in all. */
+  void reserve(int pieces, int points) {
     if (pieces > body.length) {
-      int capacity = Math.max(pieces, 2 * body.length);
-      body = Arrays.copyOf(body, capacity);
-      fixture = Arrays.copyOf(fixture, capacity);
-      firstVertex = Arrays.copyOf(firstVertex, capacity);
-      vertexCount = Arrays.copyOf(vertexCount, capacity);
-      area = Arrays.copyOf(area, capacity);
-      centroidX = Arrays.copyOf(centroidX, capacity);
-      centroidY = Arrays.copyOf(centroidY, capacity);
-      buoyancyY = Arrays.copyOf(buoyancyY, capacity);
+      int grown = Math.max(pieces, 2 * body.length);
+      body = Arrays.copyOf(body, grown);
+      fixture = Arrays.copyOf(fixture, grown);
+      firstVertex = Arrays.copyOf(firstVertex, grown);
+      vertexCount = Arrays.copyOf(vertexCount, grown);
+      area = Arrays.copyOf(area, grown);
+      centroidX = Arrays.copyOf(centroidX, grown);
+      centroidY = Arrays.copyOf(centroidY, grown);
+      buoyancyY = Arrays.copyOf(buoyancyY, grown);
     }
-    int points = vertices + moreVertices;
     if (points > vertexX.length) {
-      int capacity = Math.max(points, 2 * vertexX.length);
-      vertexX = Arrays.copyOf(vertexX, capacity);
-      vertexY = Arrays.copyOf(vertexY, capacity);
+      int grown = Math.max(points, 2 * vertexX.length);
+      vertexX = Arrays.copyOf(vertexX, grown);
+      vertexY = Arrays.copyOf(vertexY, grown);
     }
   }
 

@@ -78,7 +78,10 @@ class SubmergedPropertiesTest {
       my[i] = 2 * c.surface() - c.y()[c.n() - 1 - i];
     }
     double dry = wetArea(mx, my, c.n(), c.surface());
-    assertEquals(whole, wet + dry, 1e-9 * c.radius() * c.radius());
+    // A vertex within WET_EPSILON of the surface is dry on both sides, so a band of that half-width (at most
+    // 2 r long) may be lost.
+    double band = 2 * Submerged.WET_EPSILON * 2 * c.radius();
+    assertEquals(whole, wet + dry, 1e-9 * c.radius() * c.radius() + band);
   }
 
   @Property(tries = 2000)
@@ -149,23 +152,33 @@ class SubmergedPropertiesTest {
     return new double[][] {Arrays.copyOf(ox, k), Arrays.copyOf(oy, k)};
   }
 
-  /** {area, centroid x, centroid y} by the shoelace formula about the origin. */
+  /**
+   * {area, centroid x, centroid y} by the shoelace formula, about the first vertex (about the origin, thin
+   * slivers far from it would lose their centroid to cancellation).
+   */
   private static double[] shoelace(double[] x, double[] y) {
     int n = x.length;
+    if (n == 0) {
+      return new double[] {0, 0, 0};
+    }
     double a = 0;
     double cx = 0;
     double cy = 0;
     for (int i = 0; i < n; i++) {
       int j = (i + 1) % n;
-      double cross = x[i] * y[j] - x[j] * y[i];
+      double xi = x[i] - x[0];
+      double yi = y[i] - y[0];
+      double xj = x[j] - x[0];
+      double yj = y[j] - y[0];
+      double cross = xi * yj - xj * yi;
       a += cross;
-      cx += (x[i] + x[j]) * cross;
-      cy += (y[i] + y[j]) * cross;
+      cx += (xi + xj) * cross;
+      cy += (yi + yj) * cross;
     }
     if (a == 0) {
-      return new double[] {0, 0, 0};
+      return new double[] {0, x[0], y[0]};
     }
-    return new double[] {a / 2, cx / (3 * a), cy / (3 * a)};
+    return new double[] {a / 2, x[0] + cx / (3 * a), y[0] + cy / (3 * a)};
   }
 
   private static double exactArea(double[] x, double[] y, int n) {
