@@ -21,7 +21,7 @@ import org.swim2d.control.InputException;
 import org.swim2d.control.ParameterLayout;
 
 /**
- * Reads and writes parameter files (docs/formats.md). The swim2d format names every value, so a file says
+ * Reads and writes parameter files. The swim2d format names every value, so a file says
  * what it holds and a file written for another layout is caught instead of silently misread:
  *
  * <pre>

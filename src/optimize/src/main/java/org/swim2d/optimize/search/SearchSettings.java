@@ -90,7 +90,7 @@ public record SearchSettings(
   /** Population of restart k for dimension n. */
   public int populationOf(int restart, int dimension) {
     int base = population == 0 ? defaultPopulation(dimension) : population;
-    long lambda = ipop ? (long) base << restart : base;
+    long lambda = !ipop ? base : restart > 30 ? Long.MAX_VALUE : (long) base << restart;
     require(lambda <= MAX_POPULATION, "population of restart " + restart + " exceeds " + MAX_POPULATION);
     return (int) lambda;
   }

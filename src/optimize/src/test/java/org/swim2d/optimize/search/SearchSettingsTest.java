@@ -29,6 +29,9 @@ class SearchSettingsTest {
     assertEquals(List.of(9, 18, 36), List.of(s.populationOf(0, 7), s.populationOf(1, 7), s.populationOf(2, 7)));
     assertEquals(9, base.withRestarts(3).populationOf(2, 7));
     assertEquals(10, base.withPopulation(10).populationOf(0, 7));
+    IllegalArgumentException e =
+        assertThrows(IllegalArgumentException.class, () -> base.withIpop(true).withRestarts(65).populationOf(64, 7));
+    assertEquals("population of restart 64 exceeds 1048576", e.getMessage());
   }
 
   @Test

@@ -1,0 +1,69 @@
+package org.swim2d.optimize.progress;
+
+import java.io.PrintStream;
+import java.util.Locale;
+
+/**
+ * Picks how a search shows its progress: a progress bar on a terminal, one plain line every N generations
+ * when the output is a log or a pipe, or nothing. Progress only watches: it never feeds back into the search,
+ * so what is shown cannot change a result.
+ *
+ * {@snippet :
+ * try (ProgressListener progress = Progress.create(Progress.mode(quiet), "tadpole highIters", 3, 50, System.err)) {
+ *   result = search.run(objective, SearchListener.all(history, progress), cancellation, completed);
+ * }
+ * }
+ */
+public final class Progress {
+  private Progress() {}
+
+  /** How progress is shown. */
+  public enum Mode {
+    /** A live progress bar (generation of the total, best cost, evaluations per second, time left). */
+    TERMINAL,
+    /** One line every N generations, for logs and pipes. */
+    PLAIN,
+    /** Nothing. */
+    QUIET
+  }
+
+  /** QUIET if asked, TERMINAL when a console is attached, else PLAIN. */
+  public static Mode mode(boolean quiet) {
+    if (quiet) {
+      return Mode.QUIET;
+    }
+    return System.console() != null ? Mode.TERMINAL : Mode.PLAIN;
+  }
+
+  /**
+   * A progress display.
+   *
+   * @param task shown before the bar, e.g. {@code "tadpole highIters"}
+   * @param restarts restarts this call will run (leave out those a resume skips)
+   * @param iterations generation cap per restart
+   * @param out where to write (System.err keeps stdout for results)
+   */
+  public static ProgressListener create(Mode mode, String task, int restarts, int iterations, PrintStream out) {
+    return switch (mode) {
+      case TERMINAL -> new TerminalProgress(task, restarts, iterations, out);
+      case PLAIN -> new PlainProgress(iterations, defaultEvery(iterations), out);
+      case QUIET -> quiet();
+    };
+  }
+
+  /** A display that shows nothing. */
+  public static ProgressListener quiet() {
+    return () -> {};
+  }
+
+  /** About twenty lines per restart: every {@code max(1, iterations / 20)} generations. */
+  public static int defaultEvery(int iterations) {
+    return Math.max(1, iterations / 20);
+  }
+
+  /** A cost in short scientific notation, {@code 1.234e-3}. */
+  static String cost(double value) {
+    String s = String.format(Locale.ROOT, "%.3e", value);
+    return s.replaceFirst("e([+-])0*(\\d)", "e$1$2").replace("e+", "e");
+  }
+}
