@@ -145,8 +145,8 @@ public final class FluidController {
       if (m == 0) {
         return;
       }
-      // JBox2D's sine table leaves the rotation slightly off orthonormal (det = c^2 + s^2, not 1): the world
-      // outline is the body's scaled by det. The original clips in the body frame, which gives the true area.
+      // JBox2D's sine table leaves the rotation slightly off orthonormal (|c^2 + s^2 - 1| <= 1.1e-4): the world
+      // outline is the body's scaled by that. The original clips in the body frame, which gives the true area.
       area = Submerged.areaAndCentroid(chainX, chainY, m, centroid) / (c * c + s * s);
       cx = centroid[0];
       cy = centroid[1];

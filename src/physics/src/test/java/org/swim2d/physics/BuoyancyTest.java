@@ -125,6 +125,26 @@ class BuoyancyTest {
   }
 
   @Test
+  void pieceIsTheWetPolygonCounterClockwise() {
+    SwimWorld w = Scenes.world(FluidParams.water());
+    Scenes.box(w, 2, 1, 1f, 0, 10.25, 0); // bottom at 9.75: a 2 x 0.25 wet strip
+    w.fluid().apply();
+    FluidController f = w.fluid();
+    assertEquals(1, f.pieceCount());
+    assertEquals(4, f.pieceVertexCount(0));
+    double twiceArea = 0;
+    for (int k = 0; k < 4; k++) {
+      int j = (k + 1) % 4;
+      twiceArea += f.pieceVertexX(0, k) * f.pieceVertexY(0, j) - f.pieceVertexX(0, j) * f.pieceVertexY(0, k);
+      assertTrue(f.pieceVertexY(0, k) <= 10f);
+    }
+    assertEquals(0.5, twiceArea / 2, 1e-6);
+    assertEquals(0.5, f.pieceArea(0), 1e-6);
+    assertEquals(9.875, f.pieceCentroidY(0), 1e-6);
+    assertEquals(1.1 * 0.5 * 10, f.buoyancyForceY(0), 1e-5);
+  }
+
+  @Test
   void eachFixtureFloatsOnItsOwn() {
     // Two boxes on one body, one wet and one dry: only the wet one is a piece, and its buoyancy acts off-centre.
     SwimWorld w = Scenes.world(FluidParams.water());
