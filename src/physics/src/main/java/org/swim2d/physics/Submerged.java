@@ -30,9 +30,9 @@ public final class Submerged {
   /**
    * Clips a convex counter-clockwise polygon to the fluid and writes its wet chain (see the class comment).
    * Crossing points are found by linear interpolation of the vertices' signed depths, as the original does.
+   * The vertices {@code (x[i], y[i])}, {@code i < n}, must form a convex counter-clockwise polygon (JBox2D's are);
+   * {@code chainX} and {@code chainY} need room for {@code n + 1} points.
    *
-   * @param x, y          polygon vertices, {@code n >= 3}, convex, counter-clockwise
-   * @param chainX, chainY output, room for {@code n + 1} points
    * @return number of chain points: 0 when dry, {@code n + 1} when wholly wet, else wet vertices + 2
    */
   public static int clipPolygon(double[] x, double[] y, int n, double surface, double[] chainX, double[] chainY) {
@@ -153,8 +153,8 @@ public final class Submerged {
    * Writes the wet chain of a circle: its submerged arc split into {@code chords} equal chords, counter-clockwise
    * from the left water-line crossing to the right one; a wholly wet circle is the closed {@code chords}-gon
    * starting at the top. The circle is wet when its lowest point is, wholly wet when its highest point is.
+   * {@code chainX} and {@code chainY} need room for {@code chords + 1} points.
    *
-   * @param chainX, chainY output, room for {@code chords + 1} points
    * @return number of chain points: 0 when dry, else {@code chords + 1}
    */
   public static int clipCircle(double cx, double cy, double r, double surface, int chords,
