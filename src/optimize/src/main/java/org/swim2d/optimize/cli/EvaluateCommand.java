@@ -1,0 +1,237 @@
+package org.swim2d.optimize.cli;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.InputException;
+import org.swim2d.control.Legacy;
+import org.swim2d.control.StepObserver;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.optimize.cost.EpisodeResult;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.optimize.io.AtomicFiles;
+import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.io.ParameterSet;
+import org.swim2d.physics.FluidParams;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code evaluate <character> [<experiment>] <params.csv>}: replays a parameter file for one episode and prints
+ * its cost, terms and statistics (docs/formats.md, "evaluate --json").
+ */
+@Command(
+    name = "evaluate",
+    mixinStandardHelpOptions = true,
+    versionProvider = VersionInfo.class,
+    sortOptions = false,
+    usageHelpAutoWidth = true,
+    description = {
+      "Replays a parameter file for one episode and prints its cost (paper eq. 9), each weighted term and the "
+          + "root body's statistics.",
+      "",
+      "The experiment is the one named, else the one the file's '# experiment:' line records (if the character "
+          + "has it), else the character's default. The cost always uses that experiment's weights and goals, "
+          + "summed over the simulated length (--seconds, default the experiment's episode).",
+      "Reads the swim2d format and the original program's one-value-a-line format (a 24-value original "
+          + "ref-trajectory human file is read by dropping its unused slots)."
+    },
+    footer = {"", "Examples:",
+      "  swim-optimize evaluate tadpole params/tadpole.csv",
+      "  swim-optimize evaluate paddle speed2 params/paddle_speed2.csv --seconds 30 --json",
+      "  swim-optimize evaluate tadpole runs/tadpole-20261213-101500/params.csv --trace trace.csv"})
+final class EvaluateCommand implements Callable<Integer> {
+  /** Longest episode {@code --seconds} accepts: a simulated day. */
+  static final double MAX_SECONDS = 86_400;
+
+  @Spec CommandSpec spec;
+
+  @Parameters(arity = "0..*", paramLabel = "<character> [<experiment>] <params.csv>",
+      description = "A character ID from characters/ (or a path to a .json character file), optionally one of "
+          + "its experiments, and the parameter file to replay.")
+  List<String> words = new ArrayList<>();
+
+  @Option(names = "--seconds", paramLabel = "T",
+      description = "Simulate T seconds, 0 < T <= 86400 (default: the experiment's episode length).")
+  Double seconds;
+
+  @Option(names = "--json", description = "Print one JSON object instead of the table.")
+  boolean json;
+
+  @Option(names = "--trace", paramLabel = "FILE",
+      description = "Also write a per-step CSV: time, root x, y, angle, vx, vy, omega, then per joint its "
+          + "angle, target and torque.")
+  Path trace;
+
+  @Mixin FluidOptions fluid;
+
+  @Mixin DebugOption debug;
+
+  @Override
+  public Integer call() {
+    if (words.size() < 2 || words.size() > 3) {
+      throw new ParameterException(spec.commandLine(), "expected <character> [<experiment>] <params.csv>, got "
+          + words.size() + " word" + (words.size() == 1 ? "" : "s") + (words.isEmpty() ? "" : ": " + String.join(" ", words)));
+    }
+    EpisodeSettings settings = fluid.settings();
+    CharacterLibrary library = CharacterLibrary.locate();
+    CharacterSpec character = library.load(words.get(0), settings.legacy());
+    String experimentName = words.size() == 3 ? words.get(1) : null;
+    Path file = Targets.existingFile("a parameter file", words.get(words.size() - 1));
+    ParameterSet params = ParameterFile.read(file, character.layout());
+    if (experimentName == null) {
+      experimentName = params.get("experiment").filter(n -> character.findExperiment(n).isPresent()).orElse(null);
+    }
+    ExperimentSpec experiment = character.experiment(experimentName);
+    double length = experiment.seconds();
+    if (seconds != null) {
+      length = FluidOptions.finite("--seconds", seconds);
+      if (length <= 0 || length > MAX_SECONDS) {
+        throw new InputException("--seconds must be in (0, " + Values.format(MAX_SECONDS) + "], was "
+            + Values.format(length));
+      }
+    }
+    if (trace != null) {
+      checkWritable(trace);
+    }
+    Evaluator evaluator = new Evaluator(character, experiment, settings);
+    EpisodeResult result = run(evaluator, params.toArray(), length);
+    PrintWriter out = spec.commandLine().getOut();
+    if (json) {
+      out.println(toJson(character, experiment, file, settings, result));
+    } else {
+      print(out, character, experiment, file, settings, result);
+    }
+    out.flush();
+    return 0;
+  }
+
+  private EpisodeResult run(Evaluator evaluator, double[] x, double length) {
+    if (trace == null) {
+      return evaluator.evaluate(x, length, List.of());
+    }
+    EpisodeResult[] result = new EpisodeResult[1];
+    try {
+      AtomicFiles.writeText(trace, w -> {
+        List<StepObserver> extra = List.of(new TraceWriter(w));
+        result[0] = evaluator.evaluate(x, length, extra);
+      });
+    } catch (UncheckedIOException e) {
+      throw new InputException(e.getMessage(), e);
+    }
+    return result[0];
+  }
+
+  /** A target file's problems found before anything runs, so a bad path writes nothing. */
+  static void checkWritable(Path target) {
+    if (Files.isDirectory(target)) {
+      throw new InputException(target + ": is a folder, expected a file name");
+    }
+    for (Path p = target.toAbsolutePath().getParent(); p != null; p = p.getParent()) {
+      if (Files.exists(p)) {
+        if (!Files.isDirectory(p)) {
+          throw new InputException(target + ": cannot write (" + p + " is a file, not a folder)");
+        }
+        if (!Files.isWritable(p)) {
+          throw new InputException(target + ": cannot write (" + p + " is not writable)");
+        }
+        return;
+      }
+    }
+  }
+
+  /** The object {@code --json} prints: the keys of docs/formats.md, in that order. */
+  static Map<String, Object> jsonMap(CharacterSpec character, ExperimentSpec experiment, Path file,
+      EpisodeSettings settings, EpisodeResult r) {
+    Map<String, Object> m = new LinkedHashMap<>();
+    m.put("character", character.id());
+    m.put("experiment", experiment.name());
+    m.put("params", file == null ? null : file.toString());
+    m.put("cost", r.cost());
+    Map<String, Object> terms = new LinkedHashMap<>();
+    terms.put("speed", r.terms().speed());
+    terms.put("displacement", r.terms().displacement());
+    terms.put("energy", r.terms().energy());
+    terms.put("orientation", r.terms().orientation());
+    m.put("terms", terms);
+    m.put("seconds", simulatedSeconds(r, settings));
+    m.put("steps", r.steps());
+    m.put("blown_up", r.blownUp());
+    m.put("mean_speed", finiteOrNull(r.meanSpeed()));
+    m.put("final_x", finiteOrNull(r.finalX()));
+    m.put("final_y", finiteOrNull(r.finalY()));
+    m.put("final_angle", finiteOrNull(r.finalAngle()));
+    m.put("max_abs_angle_deviation", finiteOrNull(r.maxAbsAngleDeviation()));
+    m.put("min_window_speed_2s", finiteOrNull(r.minWindowSpeed2s()));
+    m.put("max_depth", finiteOrNull(r.maxDepth()));
+    m.put("energy", finiteOrNull(r.energy()));
+    m.put("legacy", settings.legacy().stream().sorted().map(Legacy::id).toList());
+    m.put("fluid", fluidMap(settings.fluid()));
+    m.put("hz", settings.world().hz());
+    return m;
+  }
+
+  /** Seconds actually simulated: steps times dt (a blown-up episode stops early). */
+  static double simulatedSeconds(EpisodeResult r, EpisodeSettings settings) {
+    return r.steps() / settings.world().hz();
+  }
+
+  static Map<String, Object> fluidMap(FluidParams f) {
+    Map<String, Object> m = new LinkedHashMap<>();
+    m.put("density", f.density());
+    m.put("drag", f.dragCoefficient());
+    m.put("drag_exponent", f.dragExponent());
+    m.put("buoyancy", f.buoyancyScale());
+    m.put("flow", f.flowVelocity());
+    m.put("lift", f.liftCoefficient());
+    m.put("surface", f.surfaceHeight());
+    return m;
+  }
+
+  private static Object finiteOrNull(double v) {
+    return Double.isFinite(v) ? v : null;
+  }
+
+  static String toJson(CharacterSpec character, ExperimentSpec experiment, Path file, EpisodeSettings settings,
+      EpisodeResult r) {
+    try {
+      return new ObjectMapper().disable(SerializationFeature.INDENT_OUTPUT)
+          .writeValueAsString(jsonMap(character, experiment, file, settings, r));
+    } catch (JsonProcessingException e) {
+      throw new IllegalStateException(e);
+    }
+  }
+
+  static void print(PrintWriter out, CharacterSpec character, ExperimentSpec experiment, Path file,
+      EpisodeSettings settings, EpisodeResult r) {
+    out.printf("%s %s: %s%n", character.id(), experiment.name(), file);
+    out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), describe(settings));
+    Statistics.print(out, r, simulatedSeconds(r, settings));
+  }
+
+  /** The fluid and step rate in one line, e.g. {@code density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz}. */
+  static String describe(EpisodeSettings s) {
+    FluidParams f = s.fluid();
+    return "density " + Values.format(f.density()) + ", drag " + Values.format(f.dragCoefficient()) + ", p "
+        + Values.format(f.dragExponent()) + ", C_b " + Values.format(f.buoyancyScale()) + ", flow "
+        + Values.format(f.flowVelocity()) + ", lift " + Values.format(f.liftCoefficient()) + ", "
+        + Values.format(s.world().hz()) + " Hz";
+  }
+}

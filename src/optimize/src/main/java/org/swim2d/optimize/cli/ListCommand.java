@@ -1,0 +1,118 @@
+package org.swim2d.optimize.cli;
+
+import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import org.swim2d.control.InputException;
+import org.swim2d.control.Legacy;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
+
+/** {@code list}: the characters, their experiments, and the legacy switches. */
+@Command(
+    name = "list",
+    mixinStandardHelpOptions = true,
+    versionProvider = VersionInfo.class,
+    usageHelpAutoWidth = true,
+    description = {"Prints every character of characters/ with its experiments (name, goal, weights of the "
+        + "speed, displacement, energy and orientation terms, episode seconds, CMA-ES iteration cap, "
+        + "description), then the legacy switches of --legacy."})
+final class ListCommand implements Callable<Integer> {
+  /** One line per switch; the numbers are the corrections of original-facts.md section 0. */
+  static final Map<Legacy, String> LEGACY = new EnumMap<>(Legacy.class);
+
+  static {
+    LEGACY.put(Legacy.PD_SIGN, "(1) PD damping term with the wrong sign (negative damping)");
+    LEGACY.put(Legacy.REACTION_TORQUE, "(2) marked joints torque both bodies the same way (no reaction)");
+    LEGACY.put(Legacy.MOTOR_CLIP, "(3) torque motors clip only from above");
+    LEGACY.put(Legacy.HUMAN_MOTORS, "(4) the torque-motor humans never apply their motors");
+    LEGACY.put(Legacy.DUPLICATE_JOINTS, "(5) human elbow, hip and knee joints created twice, mid-anchored");
+    LEGACY.put(Legacy.CRAWL_OFFSET, "(6) no half-cycle offset between CRAWL's left and right limbs");
+    LEGACY.put(Legacy.ORIENTATION_WRAP, "(7) orientation deviation from a sign-keeping remainder, [0, 2 pi)");
+    LEGACY.put(Legacy.ENERGY_SUM, "(8) PD energy as |sum of signed torques| instead of sum of |tau|");
+    LEGACY.put(Legacy.STATISTICS, "(9) statistics sample the velocity one step behind the cost");
+  }
+
+  @Spec CommandSpec spec;
+
+  @Mixin DebugOption debug;
+
+  @Override
+  public Integer call() {
+    PrintWriter out = spec.commandLine().getOut();
+    CharacterLibrary library = CharacterLibrary.locate();
+    List<String> ids = library.ids();
+    if (ids.isEmpty()) {
+      throw new InputException(library.folder().toAbsolutePath() + ": no character files (run from the "
+          + "project folder, or set SWIM2D_HOME)");
+    }
+    out.println("Characters (" + library.folder() + "):");
+    for (String id : ids) {
+      CharacterSpec c;
+      try {
+        c = library.load(id);
+      } catch (InputException e) {
+        out.println();
+        out.println(id + "  (cannot load: " + e.getMessage() + ")");
+        continue;
+      }
+      out.println();
+      out.println(id + "  (" + c.layout().size() + " parameters)  " + c.description());
+      List<String[]> rows = new ArrayList<>();
+      rows.add(new String[] {"experiment", "goal", "weights S/D/E/R", "seconds", "iterations", "description"});
+      for (ExperimentSpec e : c.experiments()) {
+        rows.add(new String[] {e.name(), goal(e), weights(e), Values.format(e.seconds()),
+            Integer.toString(e.iterations()), e.description()});
+      }
+      table(out, rows);
+    }
+    out.println();
+    out.println("Legacy switches (--legacy a,b or --legacy all; default none):");
+    for (Legacy l : Legacy.values()) {
+      out.printf("  %-18s %s%n", l.id(), LEGACY.getOrDefault(l, ""));
+    }
+    out.flush();
+    return 0;
+  }
+
+  static String goal(ExperimentSpec e) {
+    List<String> g = new ArrayList<>();
+    if (e.speedWeight() > 0) {
+      g.add("v " + Values.format(e.goalSpeed()) + " m/s");
+    }
+    if (e.displacementWeight() > 0) {
+      g.add("x " + Values.format(e.goalDisplacement()) + " m");
+    }
+    return g.isEmpty() ? "-" : String.join(", ", g);
+  }
+
+  static String weights(ExperimentSpec e) {
+    return Values.format(e.speedWeight()) + "/" + Values.format(e.displacementWeight()) + "/"
+        + Values.format(e.energyWeight()) + "/" + Values.format(e.orientationWeight());
+  }
+
+  private static void table(PrintWriter out, List<String[]> rows) {
+    int cols = rows.get(0).length;
+    int[] width = new int[cols];
+    for (String[] r : rows) {
+      for (int i = 0; i < cols - 1; i++) {
+        width[i] = Math.max(width[i], r[i].length());
+      }
+    }
+    for (String[] r : rows) {
+      StringBuilder line = new StringBuilder("  ");
+      for (int i = 0; i < cols; i++) {
+        line.append(i == cols - 1 ? r[i] : String.format("%-" + width[i] + "s  ", r[i]));
+      }
+      out.println(line.toString().stripTrailing());
+    }
+  }
+}

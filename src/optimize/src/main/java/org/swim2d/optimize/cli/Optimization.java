@@ -1,0 +1,434 @@
+package org.swim2d.optimize.cli;
+
+import java.io.PrintStream;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.time.ZonedDateTime;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.InputException;
+import org.swim2d.control.Legacy;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.optimize.cost.EpisodeResult;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.progress.Progress;
+import org.swim2d.optimize.progress.ProgressListener;
+import org.swim2d.optimize.run.RunDirectory;
+import org.swim2d.optimize.run.RunInfo;
+import org.swim2d.optimize.run.RunSubject;
+import org.swim2d.optimize.run.RunTimes;
+import org.swim2d.optimize.search.Cancellation;
+import org.swim2d.optimize.search.CmaesSearch;
+import org.swim2d.optimize.search.GenerationStats;
+import org.swim2d.optimize.search.HistoryRecorder;
+import org.swim2d.optimize.search.Objective;
+import org.swim2d.optimize.search.RestartResult;
+import org.swim2d.optimize.search.SearchListener;
+import org.swim2d.optimize.search.SearchResult;
+import org.swim2d.optimize.search.SearchSettings;
+import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.WorldSettings;
+
+/**
+ * One call of the optimize command: its character-experiment pairs ("jobs"), each checked completely before any
+ * file is written, then run in parallel, each into its own run folder.
+ *
+ * <p>A job's objective is one episode per candidate ({@link Evaluator}); a blown-up simulation returns +infinity,
+ * which the search turns into its finite penalty and counts (run.json {@code penalisedEvaluations}). After each
+ * completed restart the run folder is rewritten as a checkpoint (run.json says interrupted until the end), so
+ * even a killed run can be resumed. Ctrl-C cancels every search through a shutdown hook, which waits until the
+ * best-so-far is written.
+ */
+final class Optimization {
+  /** How long the shutdown hook waits for the best-so-far to be written. */
+  private static final long WRITE_TIMEOUT_SECONDS = 120;
+
+  /** Exit status of an interrupted run (128 + SIGINT). */
+  static final int INTERRUPTED = 130;
+
+  /** One pair to optimize and everything decided about it before it runs. */
+  record Job(CharacterSpec character, ExperimentSpec experiment, String characterFile, EpisodeSettings episode,
+      SearchSettings search, Path folder, List<RestartResult> completed, List<GenerationStats> history,
+      boolean resumed) {
+    String label() {
+      return character.id() + " " + experiment.name();
+    }
+
+    RunSubject subject() {
+      return new RunSubject(character.id(), characterFile, character.contentHash(),
+          experiment.isDefault() ? null : experiment.name(), character.layout().size(), options(episode, experiment));
+    }
+  }
+
+  /** What a job produced. */
+  record Outcome(Job job, SearchResult result, EpisodeResult best, RunTimes times) {}
+
+  private final SwimOptimize command;
+  private final List<Job> jobs;
+  private final int parallel;
+
+  private Optimization(SwimOptimize command, List<Job> jobs, int parallel) {
+    this.command = command;
+    this.jobs = jobs;
+    this.parallel = parallel;
+  }
+
+  /** The jobs of {@code <character> [<experiment>...]}, validated; nothing is written yet. */
+  static Optimization plan(SwimOptimize c) {
+    EpisodeSettings episode = c.fluid.settings();
+    int threads = c.threads();
+    CharacterLibrary library = CharacterLibrary.locate();
+    List<Targets.Target> targets = Targets.parse(library, c.words, episode.legacy());
+    int parallel = Math.min(threads, targets.size());
+    int perJob = Math.max(1, threads / parallel);
+    ZonedDateTime now = ZonedDateTime.now();
+    Path runs = Paths.get("runs");
+    List<Job> jobs = new ArrayList<>();
+    List<Path> folders = new ArrayList<>();
+    for (Targets.Target t : targets) {
+      SearchSettings s;
+      try {
+        s = c.apply(experimentSettings(t.experiment()), perJob);
+      } catch (IllegalArgumentException e) { // e.g. an IPOP population that overflows
+        throw new InputException(e.getMessage());
+      }
+      check(s, t.character().layout().size());
+      Path folder;
+      if (c.out == null) {
+        folder = RunDirectory.defaultFolder(runs, t.character().id(),
+            t.experiment().isDefault() ? null : t.experiment().name(), now);
+      } else {
+        folder = targets.size() == 1 ? c.out : c.out.resolve(t.runName());
+      }
+      checkFreshFolder(folder);
+      if (folders.contains(folder.toAbsolutePath().normalize())) {
+        throw new InputException(folder + ": two pairs would write the same run folder");
+      }
+      folders.add(folder.toAbsolutePath().normalize());
+      jobs.add(new Job(t.character(), t.experiment(), characterFile(library, t.character()), episode, s, folder,
+          List.of(), List.of(), false));
+    }
+    return new Optimization(c, jobs, parallel);
+  }
+
+  /** The job of {@code --resume DIR}, rebuilt from DIR/run.json. */
+  static Optimization resume(SwimOptimize c) {
+    if (!c.words.isEmpty() || c.iterations != null || c.population != null || c.sigma != null || c.seed != null
+        || c.restarts != null || c.ipop || c.out != null || c.fluid.any()) {
+      throw new InputException("--resume takes every setting from DIR/run.json; only --threads and --quiet may "
+          + "be given with it");
+    }
+    Path dir = c.resume;
+    if (!Files.isDirectory(dir)) {
+      throw new InputException(dir + ": not a folder (--resume takes a run folder)");
+    }
+    RunInfo info = RunDirectory.readRunInfo(dir);
+    Path json = dir.resolve(RunDirectory.RUN_JSON);
+    if (!info.outcome().interrupted()) {
+      throw new InputException(json + ": the run completed; there is nothing to resume");
+    }
+    RunSubject subject = info.subject();
+    EpisodeSettings episode = episodeFromOptions(json, subject.options());
+    CharacterLibrary library = CharacterLibrary.locate();
+    CharacterSpec character = library.load(subject.characterFile(), episode.legacy());
+    if (!character.contentHash().equals(subject.characterHash())) {
+      throw new InputException(character.source() + " changed since the run in " + dir + " (hash "
+          + character.contentHash() + ", the run used " + subject.characterHash() + "); its restarts are not "
+          + "comparable: start a new run");
+    }
+    ExperimentSpec experiment = character.experiment(subject.experiment());
+    SearchSettings s = info.settings().withThreads(c.threads == null ? info.settings().threads() : c.threads());
+    check(s, character.layout().size());
+    List<RestartResult> completed = info.outcome().completedRestarts();
+    List<GenerationStats> history = RunDirectory.readHistory(dir);
+    Job job = new Job(character, experiment, subject.characterFile(), episode, s, dir, completed, history, true);
+    return new Optimization(c, List.of(job), 1);
+  }
+
+  /** An experiment's search settings, as the original ran it (facts section 8) unless the file says otherwise. */
+  static SearchSettings experimentSettings(ExperimentSpec e) {
+    return SearchSettings.original(e.iterations(), e.stopCost()).withPopulation(e.population())
+        .withSigma(e.sigma()).withInitialValue(e.initialValue());
+  }
+
+  /** Settings the search would reject (e.g. an IPOP population that overflows), as bad input. */
+  private static void check(SearchSettings s, int dimension) {
+    try {
+      new CmaesSearch(s, dimension);
+    } catch (IllegalArgumentException e) {
+      throw new InputException(e.getMessage());
+    }
+  }
+
+  private static void checkFreshFolder(Path folder) {
+    if (Files.exists(folder) && !Files.isDirectory(folder)) {
+      throw new InputException(folder + ": exists and is not a folder");
+    }
+    if (Files.exists(folder.resolve(RunDirectory.RUN_JSON))) {
+      throw new InputException(folder + " already holds a run (run.json); continue it with --resume " + folder
+          + ", or choose another --out");
+    }
+  }
+
+  /** How run.json names the character: its ID if it is in the library, else the file's absolute path. */
+  private static String characterFile(CharacterLibrary library, CharacterSpec c) {
+    Path inLibrary = library.folder().resolve(c.id() + ".json").toAbsolutePath().normalize();
+    Path source = c.source().toAbsolutePath().normalize();
+    return source.equals(inLibrary) ? c.id() : source.toString();
+  }
+
+  /** run.json's {@code subject.options}: what shapes the cost besides the character file. */
+  static Map<String, Object> options(EpisodeSettings episode, ExperimentSpec e) {
+    Map<String, Object> m = new LinkedHashMap<>();
+    m.put("fluid", EvaluateCommand.fluidMap(episode.fluid()));
+    m.put("hz", episode.world().hz());
+    m.put("legacy", episode.legacy().stream().sorted().map(Legacy::id).toList());
+    Map<String, Object> x = new LinkedHashMap<>();
+    x.put("seconds", e.seconds());
+    x.put("goalSpeed", e.goalSpeed());
+    x.put("goalDisplacement", e.goalDisplacement());
+    x.put("weights", Map.of("speed", e.speedWeight(), "displacement", e.displacementWeight(), "energy",
+        e.energyWeight(), "orientation", e.orientationWeight()));
+    x.put("orientationThreshold", e.orientationThreshold());
+    m.put("experiment", x);
+    return m;
+  }
+
+  /** The episode settings recorded by {@link #options}. */
+  static EpisodeSettings episodeFromOptions(Path json, Map<String, Object> options) {
+    try {
+      @SuppressWarnings("unchecked")
+      Map<String, Object> f = (Map<String, Object>) options.get("fluid");
+      FluidParams fluid = new FluidParams(num(f, "density"), num(f, "drag"), num(f, "drag_exponent"),
+          num(f, "buoyancy"), num(f, "flow"), num(f, "surface"), num(f, "lift"));
+      WorldSettings world = WorldSettings.defaults().withHz(((Number) options.get("hz")).doubleValue());
+      @SuppressWarnings("unchecked")
+      List<String> legacy = (List<String>) options.get("legacy");
+      return new EpisodeSettings(fluid, world, Legacy.parse(String.join(",", legacy)));
+    } catch (ClassCastException | NullPointerException | IllegalArgumentException e) {
+      throw new InputException(json + ": subject.options do not describe a fluid, hz and legacy switches ("
+          + e.getMessage() + ")");
+    }
+  }
+
+  private static double num(Map<String, Object> m, String key) {
+    return ((Number) m.get(key)).doubleValue();
+  }
+
+  /** Runs every job; returns the exit status. */
+  int run() {
+    PrintWriter out = command.out();
+    List<Cancellation> cancellations = new ArrayList<>();
+    for (int i = 0; i < jobs.size(); i++) {
+      cancellations.add(new Cancellation());
+    }
+    CountDownLatch finished = new CountDownLatch(1);
+    Thread hook = new Thread(() -> {
+      cancellations.forEach(Cancellation::cancel);
+      try {
+        finished.await(WRITE_TIMEOUT_SECONDS, TimeUnit.SECONDS);
+      } catch (InterruptedException ignored) {
+        // the JVM is going down anyway
+      }
+    }, "swim-optimize-interrupt");
+    Runtime.getRuntime().addShutdownHook(hook);
+    try {
+      if (!command.quiet) {
+        for (Job j : jobs) {
+          out.println(header(j));
+        }
+        out.flush();
+      }
+      List<Outcome> outcomes = runAll(cancellations);
+      boolean interrupted = false;
+      for (Outcome o : outcomes) {
+        summary(out, o);
+        interrupted |= o.result().interrupted();
+      }
+      out.flush();
+      return interrupted ? INTERRUPTED : 0;
+    } finally {
+      finished.countDown();
+      try {
+        Runtime.getRuntime().removeShutdownHook(hook);
+      } catch (IllegalStateException shuttingDown) {
+        // the hook is running; it returns now that everything is written
+      }
+    }
+  }
+
+  private List<Outcome> runAll(List<Cancellation> cancellations) {
+    if (jobs.size() == 1) {
+      return List.of(runJob(jobs.get(0), cancellations.get(0)));
+    }
+    AtomicInteger count = new AtomicInteger();
+    ExecutorService pool = Executors.newFixedThreadPool(parallel, r -> {
+      Thread t = new Thread(r, "swim-optimize-job-" + count.getAndIncrement());
+      t.setDaemon(true);
+      return t;
+    });
+    try {
+      List<Future<Outcome>> futures = new ArrayList<>();
+      for (int i = 0; i < jobs.size(); i++) {
+        Job job = jobs.get(i);
+        Cancellation cancel = cancellations.get(i);
+        futures.add(pool.submit(() -> runJob(job, cancel)));
+      }
+      List<Outcome> outcomes = new ArrayList<>();
+      RuntimeException failure = null;
+      for (Future<Outcome> f : futures) {
+        try {
+          outcomes.add(f.get());
+        } catch (ExecutionException e) {
+          cancellations.forEach(Cancellation::cancel);
+          if (failure == null) {
+            failure = e.getCause() instanceof RuntimeException r ? r : new IllegalStateException(e.getCause());
+          }
+        } catch (InterruptedException e) {
+          Thread.currentThread().interrupt();
+          cancellations.forEach(Cancellation::cancel);
+        }
+      }
+      if (failure != null) {
+        throw failure;
+      }
+      return outcomes;
+    } finally {
+      pool.shutdownNow();
+    }
+  }
+
+  /** Runs one job into its run folder. */
+  private Outcome runJob(Job job, Cancellation cancel) {
+    Evaluator evaluator = new Evaluator(job.character(), job.experiment(), job.episode());
+    Objective objective = x -> {
+      EpisodeResult r = evaluator.evaluate(x);
+      return r.blownUp() ? Double.POSITIVE_INFINITY : r.cost();
+    };
+    CmaesSearch search = new CmaesSearch(job.search(), job.character().layout().size());
+    HistoryRecorder history = job.resumed()
+        ? HistoryRecorder.resuming(job.history(), job.completed()) : new HistoryRecorder();
+    RunDirectory dir = RunDirectory.create(job.folder());
+    RunTimes.Clock clock = RunTimes.start();
+    SearchListener checkpoint = new SearchListener() {
+      private final List<RestartResult> done = new ArrayList<>(job.completed());
+
+      @Override
+      public void onRestartDone(RestartResult r) {
+        if (r.completed() && !cancel.isCancelled()) {
+          done.add(r);
+          write(job, dir, evaluator, new SearchResult(done, true), history.rows(), clock.stop(), false);
+        }
+      }
+    };
+    int toRun = job.search().restarts() - job.completed().size();
+    SearchResult result;
+    try (ProgressListener progress = progress(job, toRun)) {
+      result = search.run(objective, SearchListener.all(history, progress, checkpoint), cancel, job.completed());
+    } catch (IllegalArgumentException e) {
+      if (job.resumed()) { // the completed restarts do not fit the settings
+        throw new InputException(job.folder().resolve(RunDirectory.RUN_JSON) + ": " + e.getMessage(), e);
+      }
+      throw e;
+    }
+    RunTimes times = clock.stop();
+    EpisodeResult best = write(job, dir, evaluator, result, history.rows(), times, true);
+    return new Outcome(job, result, best, times);
+  }
+
+  /** Writes the run folder; returns the best vector's evaluation (null if nothing was evaluated). */
+  private static EpisodeResult write(Job job, RunDirectory dir, Evaluator evaluator, SearchResult result,
+      List<GenerationStats> rows, RunTimes times, boolean plot) {
+    EpisodeResult best = null;
+    Map<String, Double> terms = Map.of();
+    if (result.best().isPresent()) {
+      double[] x = result.bestVector();
+      best = evaluator.evaluate(x);
+      terms = new LinkedHashMap<>();
+      terms.put("speed", best.terms().speed());
+      terms.put("displacement", best.terms().displacement());
+      terms.put("energy", best.terms().energy());
+      terms.put("orientation", best.terms().orientation());
+      dir.writeParams(job.character().layout(), x, metadata(job, result.bestCost()));
+    }
+    dir.writeHistory(rows);
+    dir.writeRunInfo(RunInfo.of(job.subject(), job.search(), result, terms, times));
+    if (plot) {
+      dir.writePlot(rows, job.label() + ", seed " + job.search().seed());
+    }
+    return best;
+  }
+
+  /** params.csv's comment lines: only what is the same for identical runs. */
+  static Map<String, String> metadata(Job job, double cost) {
+    Map<String, String> m = ParameterFile.metadata(job.character().id(), job.experiment().name(), cost);
+    m.put("seed", Long.toString(job.search().seed()));
+    m.put("legacy", Legacy.format(job.episode().legacy()));
+    m.put("fluid", EvaluateCommand.describe(job.episode()));
+    return m;
+  }
+
+  private ProgressListener progress(Job job, int restarts) {
+    Progress.Mode mode = Progress.mode(command.quiet);
+    PrintStream err = command.stderr;
+    if (jobs.size() > 1 && mode != Progress.Mode.QUIET) {
+      mode = Progress.Mode.PLAIN; // several bars at once would overwrite each other
+      err = LinePrefixStream.wrap(err, "[" + job.character().runName(job.experiment()) + "] ");
+    }
+    return Progress.create(mode, job.label(), Math.max(1, restarts), job.search().iterations(), err);
+  }
+
+  private String header(Job j) {
+    SearchSettings s = j.search();
+    int n = j.character().layout().size();
+    String restarts = s.restarts() == 1 ? "1 restart" : s.restarts() + " restarts" + (s.ipop() ? " (IPOP)" : "");
+    return String.format(Locale.ROOT, "%s%s: %d parameters, population %d, %d iterations, %s, seed %d%s, "
+            + "%d thread%s, stop cost %s, legacy %s -> %s", j.resumed() ? "resuming " : "", j.label(), n,
+        s.populationOf(0, n), s.iterations(), restarts, s.seed(),
+        command.seed == null && !j.resumed() ? " (default)" : "", s.threads(), s.threads() == 1 ? "" : "s",
+        Values.brief(s.stopCost()), Legacy.format(j.episode().legacy()), j.folder())
+        + (j.resumed() ? " (" + j.completed().size() + " restarts kept)" : "");
+  }
+
+  private static void summary(PrintWriter out, Outcome o) {
+    Job j = o.job();
+    SearchResult r = o.result();
+    out.println();
+    if (r.best().isEmpty()) {
+      out.println(j.label() + ": interrupted before any evaluation; run.json written to " + j.folder());
+      return;
+    }
+    RestartResult w = r.best().get();
+    out.printf(Locale.ROOT, "%s: %sbest cost %s (restart %d of %d, seed %d; %d evaluations%s; %.1f s)%n",
+        j.label(), r.interrupted() ? "INTERRUPTED, best so far: " : "", Values.brief(w.bestCost()), w.restart(),
+        j.search().restarts(), j.search().seed(), r.evaluations(),
+        r.penalised() > 0 ? ", " + r.penalised() + " blew up (penalty " + Values.brief(CmaesSearch.NON_FINITE_PENALTY)
+            + ")" : "", o.times().wallSeconds());
+    if (o.best().cost() != w.bestCost()) {
+      out.println("  WARNING: replaying the best vector gave cost " + o.best().cost() + ", the search saw "
+          + w.bestCost() + " (evaluations should be deterministic)");
+    }
+    Statistics.print(out, o.best(), o.best().steps() / j.episode().world().hz());
+    out.println("  wrote " + j.folder().resolve(RunDirectory.PARAMS) + " (and history.csv, run.json, "
+        + "convergence.png)");
+    if (r.interrupted()) {
+      out.println("  continue with: swim-optimize --resume " + j.folder());
+    }
+  }
+}

@@ -1,0 +1,271 @@
+package org.swim2d.optimize.cli;
+
+import java.io.PrintStream;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.swim2d.control.InputException;
+import org.swim2d.optimize.search.SearchSettings;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.ParseResult;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code swim-optimize}: optimizes swimmers with CMA-ES ({@code <character> [<experiment>...]}), replays parameter
+ * files ({@code evaluate}) and lists what exists ({@code list}). The command line is the contract of
+ * design.md; docs/optimizer.md explains it with examples.
+ *
+ * <p>Exit status: 0 success, 1 internal error (one line; the stack trace with {@code --debug} or
+ * {@code SWIM2D_DEBUG=1}), 2 bad input (one line on stderr, nothing written), 130 interrupted (the best so far is
+ * written and run.json says so).
+ */
+@Command(
+    name = "swim-optimize",
+    mixinStandardHelpOptions = true,
+    versionProvider = VersionInfo.class,
+    sortOptions = false,
+    usageHelpAutoWidth = true,
+    subcommands = {EvaluateCommand.class, ListCommand.class},
+    synopsisSubcommandLabel = "[evaluate | list]",
+    description = {
+      "Optimizes the controller of a 2-D swimmer with CMA-ES (Humberston 2011, paper eq. 9 as the cost).",
+      "",
+      "Words after the command are characters and experiments: the first is a character (an ID from "
+          + "characters/ or a path to a .json file); a later word that names a character starts a new group, "
+          + "unless the current character has an experiment of that name; the other words are experiments of "
+          + "the current character (none: its default experiment). All pairs run in parallel.",
+      "",
+      "Each pair writes a run folder: runs/<character>[_<experiment>]-<yyyyMMdd-HHmmss>/ in the working "
+          + "directory, or --out DIR (DIR is the run folder itself; with several pairs, DIR/<character>"
+          + "[_<experiment>]/). It holds params.csv (the best vector), history.csv, run.json and "
+          + "convergence.png. Nothing is written to params/: that folder holds curated files, copied there "
+          + "by hand or by scripts.",
+      "",
+      "Search settings default to the experiment's (the original's: start 0.05 everywhere, sigma 0.2, "
+          + "population 4 + floor(3 ln n), diagonal covariance, the experiment's iteration cap and stop "
+          + "cost). The result is bit-identical for a given seed whatever --threads is. Ctrl-C writes the "
+          + "best so far (run.json: interrupted) and --resume DIR continues the run."
+    },
+    footer = {"", "Examples:",
+      "  swim-optimize tadpole                              the tadpole's default experiment (300 iterations)",
+      "  swim-optimize paddle speed1 speed2 speed3 --seed 7 three experiments in parallel",
+      "  swim-optimize paddle speed2 tadpole highIters      two characters in parallel",
+      "  swim-optimize tadpole highIters --restarts 4 --ipop --out runs/t4",
+      "  swim-optimize --resume runs/t4                     continue an interrupted run",
+      "  swim-optimize evaluate tadpole params/tadpole.csv --json",
+      "  swim-optimize list",
+      "",
+      "Exit status: 0 ok, 1 internal error, 2 bad input (nothing written), 130 interrupted."})
+public final class SwimOptimize implements Callable<Integer> {
+  /** Seed when none is given: fixed, so two identical command lines give identical results. */
+  public static final long DEFAULT_SEED = 1;
+
+  static final int MAX_ITERATIONS = 10_000_000;
+  static final int MAX_RESTARTS = 10_000;
+  static final int MAX_THREADS = 1024;
+
+  @Spec CommandSpec spec;
+
+  /** The raw streams, for the progress display (picocli's writers wrap the same ones). */
+  final PrintStream stdout;
+  final PrintStream stderr;
+
+  SwimOptimize(PrintStream stdout, PrintStream stderr) {
+    this.stdout = stdout;
+    this.stderr = stderr;
+  }
+
+  @Parameters(arity = "0..*", paramLabel = "<character> [<experiment>...]",
+      description = "What to optimize, e.g. 'tadpole', 'paddle speed1 speed2', 'paddle speed2 tadpole highIters'.")
+  List<String> words = new ArrayList<>();
+
+  @Option(names = "--iterations", paramLabel = "N",
+      description = "Generation cap of each restart (default: the experiment's).")
+  Integer iterations;
+
+  @Option(names = "--population", paramLabel = "N",
+      description = "Offspring per generation lambda, >= 2 (default: the experiment's, usually 4 + floor(3 ln n)).")
+  Integer population;
+
+  @Option(names = "--sigma", paramLabel = "S", description = "Initial step size, > 0 (default: the experiment's, 0.2).")
+  Double sigma;
+
+  @Option(names = "--seed", paramLabel = "S",
+      description = "Run seed; restart k is seeded from it and k (default " + DEFAULT_SEED + ", printed and recorded).")
+  Long seed;
+
+  @Option(names = "--restarts", paramLabel = "K", description = "Independent restarts, best one wins (default 1).")
+  Integer restarts;
+
+  @Option(names = "--ipop", description = "Double the population at each restart (IPOP).")
+  boolean ipop;
+
+  @Option(names = "--threads", paramLabel = "T",
+      description = "Worker threads for restarts and pairs, >= 1 (default: all cores). Does not change results.")
+  Integer threads;
+
+  @Option(names = "--out", paramLabel = "DIR",
+      description = "Run folder (created if missing; must not hold a run already). With several pairs, the "
+          + "parent of one folder per pair.")
+  Path out;
+
+  @Option(names = "--quiet", description = "No progress display; print only the results.")
+  boolean quiet;
+
+  @Option(names = "--resume", paramLabel = "DIR",
+      description = "Continue the run in DIR with the settings of DIR/run.json: completed restarts are kept, "
+          + "an interrupted one starts again from its seed. Only --threads and --quiet may be given with it.")
+  Path resume;
+
+  @Mixin FluidOptions fluid;
+
+  @Mixin DebugOption debug;
+
+  @Override
+  public Integer call() {
+    Optimization optimization = resume != null ? Optimization.resume(this) : Optimization.plan(this);
+    return optimization.run();
+  }
+
+  PrintWriter out() {
+    return spec.commandLine().getOut();
+  }
+
+  PrintWriter err() {
+    return spec.commandLine().getErr();
+  }
+
+  /** The validated overrides of the search settings, applied on top of an experiment's. */
+  SearchSettings apply(SearchSettings s, int threadsPerJob) {
+    if (iterations != null) {
+      s = s.withIterations(range("--iterations", iterations, 1, MAX_ITERATIONS));
+    }
+    if (population != null) {
+      s = s.withPopulation(range("--population", population, 2, SearchSettings.MAX_POPULATION));
+    }
+    if (sigma != null) {
+      double v = FluidOptions.finite("--sigma", sigma);
+      if (v <= 0) {
+        throw new InputException("--sigma must be > 0, was " + Values.format(v));
+      }
+      s = s.withSigma(v);
+    }
+    s = s.withSeed(seed == null ? DEFAULT_SEED : seed);
+    if (restarts != null) {
+      s = s.withRestarts(range("--restarts", restarts, 1, MAX_RESTARTS));
+    }
+    return s.withIpop(ipop).withThreads(threadsPerJob);
+  }
+
+  /** {@code --threads}, checked, or every core. */
+  int threads() {
+    return threads == null ? SearchSettings.defaultThreads() : range("--threads", threads, 1, MAX_THREADS);
+  }
+
+  static int range(String option, int v, int min, int max) {
+    if (v < min || v > max) {
+      throw new InputException(option + " must be in [" + min + ", " + max + "], was " + v);
+    }
+    return v;
+  }
+
+  /** Runs the command line and exits with its status. */
+  public static void main(String[] args) {
+    int status = execute(System.out, System.err, args);
+    System.out.flush();
+    System.err.flush();
+    System.exit(status);
+  }
+
+  /** Runs the command line with the given streams and returns the exit status (tests call this). */
+  public static int execute(PrintStream stdout, PrintStream stderr, String... args) {
+    CommandLine cl = commandLine(stdout, stderr);
+    return cl.execute(args);
+  }
+
+  /** The configured picocli command: one-line error handlers, output to the given streams. */
+  static CommandLine commandLine(PrintStream stdout, PrintStream stderr) {
+    CommandLine cl = new CommandLine(new SwimOptimize(stdout, stderr));
+    cl.setOut(new PrintWriter(new java.io.OutputStreamWriter(stdout, StandardCharsets.UTF_8), true));
+    cl.setErr(new PrintWriter(new java.io.OutputStreamWriter(stderr, StandardCharsets.UTF_8), true));
+    cl.setParameterExceptionHandler(SwimOptimize::badOption);
+    cl.setExecutionExceptionHandler(SwimOptimize::failed);
+    cl.setCaseInsensitiveEnumValuesAllowed(true);
+    return cl;
+  }
+
+  /** A bad option or parameter: one line and a hint, not the whole usage text. */
+  private static int badOption(ParameterException e, String[] args) {
+    CommandLine cl = e.getCommandLine();
+    PrintWriter err = cl.getErr();
+    String name = cl.getCommandSpec().qualifiedName();
+    err.println(name + ": " + oneLine(e.getMessage()) + " (see " + name + " --help)");
+    err.flush();
+    return 2;
+  }
+
+  /** An exception from a command: bad input is one line and status 2, anything else one line and 1. */
+  static int failed(Exception e, CommandLine cl, ParseResult parsed) {
+    if (e instanceof ParameterException pe) { // found by a command's own checks of its words
+      return badOption(pe, new String[0]);
+    }
+    PrintWriter err = cl.getErr();
+    String name = cl.getCommandSpec().root().qualifiedName();
+    InputException input = inputCause(e);
+    if (input != null) {
+      err.println(name + ": " + oneLine(input.getMessage()));
+      if (debug(parsed)) {
+        input.printStackTrace(err);
+      }
+      err.flush();
+      return 2;
+    }
+    String what = e instanceof UncheckedIOException ? "" : e.getClass().getSimpleName() + ": ";
+    err.println(name + ": internal error: " + what + oneLine(String.valueOf(e.getMessage()))
+        + (debug(parsed) ? "" : " (--debug or " + DebugOption.ENV + "=1 for the stack trace)"));
+    if (debug(parsed)) {
+      e.printStackTrace(err);
+    }
+    err.flush();
+    return 1;
+  }
+
+  private static InputException inputCause(Throwable t) {
+    for (Throwable c = t; c != null; c = c.getCause()) {
+      if (c instanceof InputException ie) {
+        return ie;
+      }
+    }
+    return null;
+  }
+
+  private static boolean debug(ParseResult parsed) {
+    String env = System.getenv(DebugOption.ENV);
+    if (env != null && !env.isEmpty() && !env.equals("0")) {
+      return true;
+    }
+    for (ParseResult p = parsed; p != null; p = p.subcommand()) {
+      if (p.hasMatchedOption("--debug")) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  static String oneLine(String message) {
+    if (message == null) {
+      return "";
+    }
+    return message.strip().replaceAll("\\s*\\R\\s*", " ");
+  }
+}

@@ -1,0 +1,35 @@
+package org.swim2d.optimize.cli;
+
+import java.util.Locale;
+
+/** Number formatting for messages and human-readable output (files use {@link Double#toString}). */
+final class Values {
+  private Values() {}
+
+  /** {@code 3} for 3.0, else Double.toString ({@code 0.7}, {@code NaN}, {@code Infinity}). */
+  static String format(double v) {
+    if (v == Math.rint(v) && Math.abs(v) < 1e15) {
+      return Long.toString((long) v);
+    }
+    return Double.toString(v);
+  }
+
+  /** Six significant digits, for tables a person reads. */
+  static String brief(double v) {
+    if (Double.isNaN(v)) {
+      return "n/a";
+    }
+    if (v == 0) {
+      return "0";
+    }
+    double a = Math.abs(v);
+    if (a >= 1e-3 && a < 1e7) {
+      String s = String.format(Locale.ROOT, "%.6g", v);
+      if (s.contains(".") && !s.contains("e")) {
+        s = s.replaceAll("0+$", "").replaceAll("\\.$", "");
+      }
+      return s;
+    }
+    return String.format(Locale.ROOT, "%.5e", v);
+  }
+}

@@ -1,0 +1,163 @@
+package org.swim2d.optimize.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+
+/**
+ * Every kind of bad input gives one line on stderr that says what is wrong, exit status 2, no stack trace, and
+ * writes nothing: no run folder, no trace file, no {@code runs/} in the working directory.
+ */
+class BadInputTest {
+  @TempDir static Path inputs;
+
+  /** Must stay empty: every case that could write points here. */
+  @TempDir Path out;
+
+  @BeforeAll
+  static void files() throws IOException {
+    Files.writeString(inputs.resolve("short.csv"), "0.05,\n".repeat(23));
+    Files.writeString(inputs.resolve("nan.csv"), "0.05,\n".repeat(5) + "NaN,\n" + "0.05,\n".repeat(18));
+    Files.writeString(inputs.resolve("inf.csv"), "0.05,\n".repeat(2) + "Infinity,\n" + "0.05,\n".repeat(21));
+    Files.writeString(inputs.resolve("word.csv"), "0.05,\n".repeat(2) + "zero point five,\n" + "0.05,\n".repeat(21));
+    List<String> swim2d = new ArrayList<>(List.of("# swim2d parameters", "# character: paddle", "index,name,value"));
+    for (int i = 0; i < 7; i++) {
+      swim2d.add(i + ",x" + i + "," + (i == 4 ? "1.2.3" : "0.05"));
+    }
+    Files.write(inputs.resolve("badline.csv"), swim2d);
+    Files.write(inputs.resolve("binary.csv"), new byte[] {(byte) 0xff, (byte) 0xfe, 0, 1, 2, (byte) 0xc3});
+    Files.createDirectories(inputs.resolve("folder.csv"));
+    Files.createDirectories(inputs.resolve("oldrun"));
+    Files.writeString(inputs.resolve("oldrun/run.json"), "{}", StandardCharsets.UTF_8);
+    Files.createDirectories(inputs.resolve("notarun"));
+    Files.writeString(inputs.resolve("afile"), "x");
+  }
+
+  static Stream<Arguments> cases() {
+    String good = Cli.original("tadpole.csv");
+    String paddle = Cli.original("paddle_speed2.csv");
+    return Stream.of(
+        // what to run, what stderr must say
+        Arguments.of("nosuchcreature --out {out}/r", "unknown character 'nosuchcreature' (valid: "),
+        Arguments.of("nosuchcreature --out {out}/r", "paddle, tadpole"),
+        Arguments.of("paddle speed9 --out {out}/r",
+            "unknown experiment 'speed9' for character paddle (valid: default, speed1, speed2, speed3,"),
+        Arguments.of("tadpole highIters veryHighIters --out {out}/r", "unknown experiment 'veryHighIters'"),
+        Arguments.of("paddle speed1 speed1 --out {out}/r", "paddle speed1 is named twice"),
+        Arguments.of("evaluate nosuchcreature " + good + " --trace {out}/t.csv", "unknown character 'nosuchcreature'"),
+        Arguments.of("evaluate tadpole fastest " + good + " --trace {out}/t.csv",
+            "unknown experiment 'fastest' for character tadpole (valid: default, lowIters, medIters, highIters)"),
+        Arguments.of("evaluate tadpole {in}/missing.csv --trace {out}/t.csv", "missing.csv: file not found"),
+        Arguments.of("evaluate tadpole {in}/folder.csv --trace {out}/t.csv", "folder.csv: is a folder"),
+        Arguments.of("evaluate tadpole {in}/binary.csv --trace {out}/t.csv", "binary.csv: not a text file"),
+        Arguments.of("evaluate tadpole {in}/word.csv --trace {out}/t.csv",
+            "word.csv:3: value 'zero point five' is not a number"),
+        Arguments.of("evaluate paddle {in}/badline.csv --trace {out}/t.csv", "badline.csv:4: name 'x0' does not match"),
+        Arguments.of("evaluate tadpole {in}/short.csv --trace {out}/t.csv", "short.csv: expected 24 values, got 23"),
+        Arguments.of("evaluate paddle " + good + " --trace {out}/t.csv", "expected 7 values, got 24"),
+        Arguments.of("evaluate tadpole {in}/nan.csv --trace {out}/t.csv", "nan.csv:6: value 'NaN' is not finite"),
+        Arguments.of("evaluate tadpole {in}/inf.csv --trace {out}/t.csv", "inf.csv:3: value 'Infinity' is not finite"),
+        Arguments.of("evaluate tadpole " + good + " --drag-exponent 3 --trace {out}/t.csv",
+            "--drag-exponent must be in [1, 2], was 3"),
+        Arguments.of("evaluate tadpole " + good + " --density -1 --trace {out}/t.csv", "--density must be >= 0, was -1"),
+        Arguments.of("evaluate tadpole " + good + " --drag NaN --trace {out}/t.csv", "--drag must be a finite number, was NaN"),
+        Arguments.of("evaluate tadpole " + good + " --flow Infinity --trace {out}/t.csv",
+            "--flow must be a finite number, was Infinity"),
+        Arguments.of("evaluate tadpole " + good + " --hz 0 --trace {out}/t.csv", "--hz must be in (0, 10000], was 0"),
+        Arguments.of("evaluate tadpole " + good + " --seconds 0 --trace {out}/t.csv", "--seconds must be in (0, 86400], was 0"),
+        Arguments.of("evaluate tadpole " + good + " --seconds 1e9 --trace {out}/t.csv", "--seconds must be in (0, 86400]"),
+        Arguments.of("evaluate tadpole " + good + " --legacy pd-sign,bogus --trace {out}/t.csv",
+            "unknown legacy switch 'bogus' (valid: all, pd-sign, reaction-torque,"),
+        Arguments.of("evaluate tadpole " + good + " --trace {out}", "is a folder, expected a file name"),
+        Arguments.of("evaluate tadpole " + good + " --trace {in}/afile/t.csv", "afile is a file, not a folder"),
+        Arguments.of("evaluate tadpole", "expected <character> [<experiment>] <params.csv>, got 1 word: tadpole (see swim-optimize evaluate --help)"),
+        Arguments.of("evaluate a b c d", "got 4 words: a b c d"),
+        Arguments.of("paddle speed2 --threads 0 --out {out}/r", "--threads must be in [1, 1024], was 0"),
+        Arguments.of("paddle speed2 --iterations 0 --out {out}/r", "--iterations must be in [1, 10000000], was 0"),
+        Arguments.of("paddle speed2 --population 1 --out {out}/r", "--population must be in [2, "),
+        Arguments.of("paddle speed2 --sigma -0.1 --out {out}/r", "--sigma must be > 0, was -0.1"),
+        Arguments.of("paddle speed2 --sigma NaN --out {out}/r", "--sigma must be a finite number, was NaN"),
+        Arguments.of("paddle speed2 --restarts 0 --out {out}/r", "--restarts must be in [1, 10000], was 0"),
+        Arguments.of("paddle speed2 --restarts 40 --ipop --population 9 --out {out}/r", "exceeds 1048576"),
+        Arguments.of("paddle speed2 --drag-exponent 3 --out {out}/r", "--drag-exponent must be in [1, 2], was 3"),
+        Arguments.of("paddle speed2 --iterations abc --out {out}/r",
+            "Invalid value for option '--iterations': 'abc' is not an int (see swim-optimize --help)"),
+        Arguments.of("paddle speed2 --bogus --out {out}/r", "Unknown option: '--bogus' (see swim-optimize --help)"),
+        Arguments.of("evaluate tadpole " + good + " --bogus", "(see swim-optimize evaluate --help)"),
+        Arguments.of("paddle --out {in}/oldrun", "oldrun already holds a run (run.json); continue it with --resume"),
+        Arguments.of("paddle --out {in}/afile", "afile: exists and is not a folder"),
+        Arguments.of("--resume {in}/notarun", "notarun/run.json: file not found"),
+        Arguments.of("--resume {in}/oldrun", "oldrun/run.json: cannot read the run record"),
+        Arguments.of("--resume {in}/missing", "missing: not a folder"),
+        Arguments.of("paddle --resume {in}/oldrun", "only --threads and --quiet may be given with it"),
+        Arguments.of("--out {out}/r", "name a character to optimize (valid: "),
+        Arguments.of("evaluate paddle speed2 " + paddle + " --seconds -5 --json", "--seconds must be in (0, 86400], was -5"));
+  }
+
+  @ParameterizedTest(name = "{0}")
+  @MethodSource("cases")
+  void oneLineStatusTwoNothingWritten(String command, String expected) throws IOException {
+    Path runs = Paths.get("runs");
+    boolean runsBefore = Files.exists(runs);
+    String[] args = command.replace("{out}", out.toString()).replace("{in}", inputs.toString()).split(" ");
+    Cli.Run r = Cli.run(args);
+
+    assertEquals(2, r.status(), r.toString());
+    assertTrue(r.err().contains(expected), "stderr should contain «" + expected + "»:\n" + r);
+    assertEquals(1, r.err().lines().count(), "one line on stderr:\n" + r);
+    assertFalse(r.err().contains("Exception") || r.err().contains("\tat "), r.toString());
+    assertEquals("", r.out(), "nothing on stdout");
+    assertEquals(List.of(), listAll(out), "nothing written");
+    assertEquals(runsBefore, Files.exists(runs), "no runs/ folder created");
+  }
+
+  @Test
+  void anInternalErrorIsOneLineAndStatusOneWithTheTraceOnlyOnRequest() {
+    java.io.StringWriter err = new java.io.StringWriter();
+    picocli.CommandLine cl = new picocli.CommandLine(new Failing());
+    cl.setErr(new java.io.PrintWriter(err, true));
+    cl.setExecutionExceptionHandler(SwimOptimize::failed);
+    assertEquals(1, cl.execute());
+    assertEquals(1, err.toString().lines().count(), err.toString());
+    assertTrue(err.toString().startsWith("failing: internal error: IllegalStateException: broken (--debug"), err.toString());
+
+    java.io.StringWriter debug = new java.io.StringWriter();
+    cl.setErr(new java.io.PrintWriter(debug, true));
+    assertEquals(1, cl.execute("--debug"));
+    assertTrue(debug.toString().contains("\tat "), "stack trace with --debug:\n" + debug);
+  }
+
+  @picocli.CommandLine.Command(name = "failing")
+  static final class Failing implements java.util.concurrent.Callable<Integer> {
+    @picocli.CommandLine.Mixin DebugOption debug;
+
+    @Override
+    public Integer call() {
+      throw new IllegalStateException("broken");
+    }
+  }
+
+  private static List<Path> listAll(Path dir) throws IOException {
+    try (Stream<Path> s = Files.walk(dir)) {
+      List<Path> l = new ArrayList<>(s.filter(p -> !p.equals(dir)).toList());
+      Collections.sort(l);
+      return l;
+    }
+  }
+}
