@@ -32,12 +32,17 @@ final class LinePrefixStream extends OutputStream {
     }
   }
 
+  /** Flushes the target only: a partial line waits for its end, so it is labelled once. */
   @Override
   public synchronized void flush() {
+    target.flush();
+  }
+
+  @Override
+  public synchronized void close() {
     if (line.size() > 0) {
       emit();
     }
-    target.flush();
   }
 
   private void emit() {

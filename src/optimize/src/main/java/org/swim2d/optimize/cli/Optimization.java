@@ -233,6 +233,9 @@ final class Optimization {
 
   /** Runs every job; returns the exit status. */
   int run() {
+    // ImageIO's default disk cache registers a shutdown hook per stream, which throws once Ctrl-C has started
+    // the shutdown; convergence.png is small, so render it in memory.
+    javax.imageio.ImageIO.setUseCache(false);
     PrintWriter out = command.out();
     List<Cancellation> cancellations = new ArrayList<>();
     for (int i = 0; i < jobs.size(); i++) {

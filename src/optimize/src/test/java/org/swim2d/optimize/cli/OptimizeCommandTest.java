@@ -1,0 +1,164 @@
+package org.swim2d.optimize.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Set;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.io.ParameterSet;
+
+/**
+ * Short seeded optimizations through the command line: they improve on the start vector, repeat bit for bit,
+ * and give the same files for 1 and 2 threads; several pairs in one call; the run folder's content.
+ */
+class OptimizeCommandTest {
+  private static final ObjectMapper JSON = new ObjectMapper();
+
+  @TempDir Path tmp;
+
+  static Cli.Run optimize(Path out, String... args) {
+    String[] all = Arrays.copyOf(args, args.length + 3);
+    all[args.length] = "--out";
+    all[args.length + 1] = out.toString();
+    all[args.length + 2] = "--quiet";
+    Cli.Run r = Cli.run(all);
+    assertEquals(0, r.status(), r.toString());
+    return r;
+  }
+
+  static double startCost(String character, String experiment) {
+    CharacterSpec c = CharacterLibrary.locate().load(character);
+    double[] start = new double[c.layout().size()];
+    Arrays.fill(start, 0.05);
+    return new Evaluator(c, c.experiment(experiment), EpisodeSettings.defaults()).cost(start);
+  }
+
+  static ParameterSet params(Path run, String character) {
+    return ParameterFile.read(run.resolve("params.csv"), CharacterLibrary.locate().load(character).layout());
+  }
+
+  /** history.csv without the elapsed column (wall time is the one thing allowed to differ). */
+  static List<String> historyWithoutTimes(Path run) throws IOException {
+    return Files.readAllLines(run.resolve("history.csv")).stream().map(l -> l.substring(0, l.lastIndexOf(',')))
+        .toList();
+  }
+
+  @ParameterizedTest(name = "{0} {1}")
+  @CsvSource({"paddle, speed2, 6", "tadpole, highIters, 4"})
+  void shortSeededRunsImproveAndRepeatBitForBitForAnyThreadCount(String character, String experiment,
+      String iterations) throws IOException {
+    String[] args = {character, experiment, "--iterations", iterations, "--seed", "11", "--restarts", "2"};
+    Path a = tmp.resolve("a");
+    Path b = tmp.resolve("b");
+    Path c = tmp.resolve("c");
+    optimize(a, concat(args, "--threads", "1"));
+    optimize(b, concat(args, "--threads", "1"));
+    optimize(c, concat(args, "--threads", "2"));
+
+    double best = params(a, character).cost().orElseThrow();
+    double start = startCost(character, experiment);
+    assertTrue(best < start, "best " + best + " should improve on the start vector's " + start);
+    for (Path other : List.of(b, c)) {
+      assertArrayEquals(Files.readAllBytes(a.resolve("params.csv")), Files.readAllBytes(other.resolve("params.csv")),
+          other + "/params.csv");
+      assertEquals(historyWithoutTimes(a), historyWithoutTimes(other), other + "/history.csv");
+    }
+    JsonNode runA = JSON.readTree(a.resolve("run.json").toFile());
+    JsonNode runC = JSON.readTree(c.resolve("run.json").toFile());
+    assertEquals(runA.get("outcome"), runC.get("outcome"), "same restarts, costs and vectors");
+    assertEquals(1, runA.get("settings").get("threads").asInt());
+    assertEquals(2, runC.get("settings").get("threads").asInt());
+  }
+
+  @Test
+  void theRunFolderHoldsEverythingAndTheReplayMatches() throws IOException {
+    Path run = tmp.resolve("run");
+    Cli.Run r = Cli.run("paddle", "speed1", "--iterations", "3", "--seed", "5", "--out", run.toString());
+    assertEquals(0, r.status(), r.toString());
+    for (String f : List.of("params.csv", "history.csv", "run.json", "convergence.png")) {
+      assertTrue(Files.size(run.resolve(f)) > 0, f);
+    }
+    assertTrue(r.out().contains("seed 5"), r.out());
+    assertTrue(r.out().contains("wrote " + run.resolve("params.csv")), r.out());
+    assertTrue(r.out().contains("mean speed"), "the best vector's statistics:\n" + r.out());
+    assertTrue(r.err().contains("restart 0 gen 1/3"), "plain progress lines when not on a terminal:\n" + r.err());
+
+    ParameterSet p = params(run, "paddle");
+    assertEquals("paddle", p.get("character").orElseThrow());
+    assertEquals("speed1", p.get("experiment").orElseThrow());
+    assertEquals("5", p.get("seed").orElseThrow());
+    JsonNode info = JSON.readTree(run.resolve("run.json").toFile());
+    assertEquals(p.cost().orElseThrow(), info.get("outcome").get("bestCost").asDouble());
+    assertFalse(info.get("outcome").get("interrupted").asBoolean());
+    assertEquals(5, info.get("settings").get("seed").asLong());
+    assertEquals(3, info.get("settings").get("iterations").asInt());
+    assertEquals(1 + 3 * 9, info.get("outcome").get("evaluations").asInt());
+    assertEquals("speed1", info.get("subject").get("experiment").asText());
+    assertEquals(CharacterLibrary.locate().load("paddle").contentHash(),
+        info.get("subject").get("characterHash").asText());
+
+    JsonNode replay = EvaluateCommandTest.json("evaluate", "paddle", run.resolve("params.csv").toString(), "--json");
+    assertEquals(p.cost().orElseThrow(), replay.get("cost").asDouble(), 0, "replay gives the recorded cost");
+    assertEquals(info.get("outcome").get("bestTerms").get("speed").asDouble(),
+        replay.get("terms").get("speed").asDouble(), 0);
+    assertEquals(3 * 1 + 1, Files.readAllLines(run.resolve("history.csv")).size() - 1, "generations 0..3");
+  }
+
+  @Test
+  void theDefaultSeedIsFixedAndPrinted() {
+    Cli.Run r = Cli.run("paddle", "speed2", "--iterations", "1", "--out", tmp.resolve("d").toString());
+    assertEquals(0, r.status(), r.toString());
+    assertTrue(r.out().contains("seed 1 (default)"), r.out());
+    assertEquals("1", params(tmp.resolve("d"), "paddle").get("seed").orElseThrow());
+  }
+
+  @Test
+  void severalPairsRunInParallelEachIntoItsOwnFolder() throws IOException {
+    Path out = tmp.resolve("many");
+    Cli.Run r = Cli.run("paddle", "speed1", "speed2", "tadpole", "lowIters", "--iterations", "2", "--seed", "3",
+        "--out", out.toString());
+    assertEquals(0, r.status(), r.toString());
+    for (String f : List.of("paddle_speed1", "paddle_speed2", "tadpole_lowIters")) {
+      assertTrue(Files.exists(out.resolve(f).resolve("params.csv")), f);
+    }
+    assertTrue(r.err().contains("[paddle_speed2] restart 0"), "progress lines name their pair:\n" + r.err());
+    // each pair gives what it gives alone
+    Path alone = tmp.resolve("alone");
+    optimize(alone, "paddle", "speed2", "--iterations", "2", "--seed", "3");
+    assertArrayEquals(Files.readAllBytes(alone.resolve("params.csv")),
+        Files.readAllBytes(out.resolve("paddle_speed2/params.csv")));
+  }
+
+  @Test
+  void aCharacterNameStartsANewGroup() {
+    CharacterLibrary lib = CharacterLibrary.locate();
+    List<String> pairs = Targets.parse(lib, List.of("paddle", "speed1", "tadpole", "highIters", "humanFly"), Set.of())
+        .stream().map(Targets.Target::runName).toList();
+    assertEquals(List.of("paddle_speed1", "tadpole_highIters", "humanFly"), pairs);
+    assertEquals(List.of("paddle", "tadpole"),
+        Targets.parse(lib, List.of("paddle", "tadpole"), Set.of()).stream().map(Targets.Target::runName).toList());
+  }
+
+  private static String[] concat(String[] a, String... b) {
+    String[] all = Arrays.copyOf(a, a.length + b.length);
+    System.arraycopy(b, 0, all, a.length, b.length);
+    return all;
+  }
+}
