@@ -1,0 +1,172 @@
+package org.swim2d.gui.optimize;
+
+import java.nio.file.Path;
+import java.time.ZonedDateTime;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicReference;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.gui.scene.SceneLoader;
+import org.swim2d.optimize.cost.EpisodeResult;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.optimize.run.RunDirectory;
+import org.swim2d.optimize.run.RunTimes;
+import org.swim2d.optimize.search.Cancellation;
+import org.swim2d.optimize.search.CmaesSearch;
+import org.swim2d.optimize.search.GenerationStats;
+import org.swim2d.optimize.search.HistoryRecorder;
+import org.swim2d.optimize.search.Objective;
+import org.swim2d.optimize.search.RestartResult;
+import org.swim2d.optimize.search.SearchListener;
+import org.swim2d.optimize.search.SearchResult;
+import org.swim2d.optimize.search.SearchSettings;
+
+/**
+ * One optimization started from the window: the optimize module's {@link CmaesSearch} on a background thread,
+ * with the command line's objective (one {@link Evaluator} episode per candidate, a blown-up one +infinity) and
+ * settings, its progress and every improvement passed to a listener, and the run folder written as the command
+ * line writes it: a checkpoint after each completed restart, and the whole folder at the end or on {@link #stop()},
+ * which keeps the best found so far.
+ */
+public final class OptimizationJob {
+  /** Hears the search; calls come from the search's threads. */
+  public interface Listener {
+    default void generation(GenerationStats stats) {}
+
+    default void improved(int restart, double cost, double[] x) {}
+
+    /** The search ended (completed or stopped) and the run folder is written. */
+    default void finished(Outcome outcome) {}
+
+    /** The search failed; {@code message} is one line. */
+    default void failed(String message) {}
+  }
+
+  /** What a finished job left: the search's result, its folder and the best vector's evaluation (null if none). */
+  public record Outcome(SearchResult result, Path folder, EpisodeResult best) {}
+
+  private final CharacterSpec character;
+  private final ExperimentSpec experiment;
+  private final EpisodeSettings episode;
+  private final SearchSettings search;
+  private final Path folder;
+  private final RunFolderWriter writer;
+  private final Cancellation cancellation = new Cancellation();
+  private final HistoryRecorder history = new HistoryRecorder();
+  private final AtomicReference<Thread> thread = new AtomicReference<>();
+
+  /**
+   * @param runsRoot the runs folder; the job writes {@code <runsRoot>/<character>[_<experiment>]-<timestamp>}
+   */
+  public OptimizationJob(CharacterSpec character, ExperimentSpec experiment, EpisodeSettings episode,
+      SearchSettings search, CharacterLibrary library, Path runsRoot) {
+    this.character = character;
+    this.experiment = experiment;
+    this.episode = episode;
+    this.search = search;
+    new CmaesSearch(search, character.layout().size()); // rejects bad settings now, on the caller's thread
+    this.folder = RunDirectory.defaultFolder(runsRoot, character.id(),
+        experiment.isDefault() ? null : experiment.name(), ZonedDateTime.now());
+    this.writer = new RunFolderWriter(character, experiment, episode, search, library);
+  }
+
+  public Path folder() {
+    return folder;
+  }
+
+  public SearchSettings settings() {
+    return search;
+  }
+
+  public CharacterSpec character() {
+    return character;
+  }
+
+  public ExperimentSpec experiment() {
+    return experiment;
+  }
+
+  /** Starts the search on a background (daemon) thread. */
+  public void start(Listener listener) {
+    Thread t = new Thread(() -> runSafely(listener), "swim-gui-optimize");
+    t.setDaemon(true);
+    if (!thread.compareAndSet(null, t)) {
+      throw new IllegalStateException("already started");
+    }
+    t.start();
+  }
+
+  /** Asks the search to stop; it keeps the best so far and writes the run folder, then calls {@code finished}. */
+  public void stop() {
+    cancellation.cancel();
+  }
+
+  public boolean stopping() {
+    return cancellation.isCancelled();
+  }
+
+  /** Waits for the background thread (tests, window close). */
+  public void join(long millis) throws InterruptedException {
+    Thread t = thread.get();
+    if (t != null) {
+      t.join(millis);
+    }
+  }
+
+  public boolean running() {
+    Thread t = thread.get();
+    return t != null && t.isAlive();
+  }
+
+  private void runSafely(Listener listener) {
+    try {
+      listener.finished(run(listener));
+    } catch (RuntimeException e) {
+      listener.failed(SceneLoader.message(e));
+    }
+  }
+
+  /** Runs the search on this thread. */
+  public Outcome run(Listener listener) {
+    Evaluator evaluator = new Evaluator(character, experiment, episode);
+    Objective objective = x -> {
+      EpisodeResult r = evaluator.evaluate(x);
+      return r.blownUp() ? Double.POSITIVE_INFINITY : r.cost();
+    };
+    RunDirectory dir = RunDirectory.create(folder);
+    RunTimes.Clock clock = RunTimes.start();
+    SearchListener live = new SearchListener() {
+      private final List<RestartResult> done = new ArrayList<>();
+
+      @Override
+      public void onGeneration(GenerationStats stats) {
+        listener.generation(stats);
+      }
+
+      @Override
+      public void onImprovement(int restart, double cost, double[] x) {
+        listener.improved(restart, cost, x);
+      }
+
+      @Override
+      public void onRestartDone(RestartResult r) {
+        if (r.completed() && !cancellation.isCancelled()) {
+          done.add(r);
+          writer.write(dir, new SearchResult(done, true), history.rows(), clock.stop(), false);
+        }
+      }
+    };
+    CmaesSearch cmaes = new CmaesSearch(search, character.layout().size());
+    SearchResult result = cmaes.run(objective, SearchListener.all(history, live), cancellation, List.of());
+    EpisodeResult best = writer.write(dir, result, history.rows(), clock.stop(), true);
+    return new Outcome(result, folder, best);
+  }
+
+  /** Every generation so far, by restart then generation. */
+  public List<GenerationStats> history() {
+    return history.rows();
+  }
+}

@@ -1,0 +1,230 @@
+package org.swim2d.gui.render;
+
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import javax.imageio.ImageIO;
+import org.swim2d.control.Episode;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.InputException;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.gui.record.GifSequenceWriter;
+import org.swim2d.gui.scene.CameraHint;
+import org.swim2d.gui.scene.LoadedScene;
+import org.swim2d.gui.scene.ProjectPaths;
+import org.swim2d.gui.scene.Scene;
+import org.swim2d.gui.scene.SceneLoader;
+import org.swim2d.gui.scene.ScenePart;
+import org.swim2d.gui.sim.Simulation;
+import org.swim2d.gui.view.Camera;
+import org.swim2d.gui.view.DrawOptions;
+import org.swim2d.gui.view.FrameRenderer;
+import org.swim2d.gui.view.Overlay;
+import org.swim2d.gui.view.Palette;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code swim-gui.jar render <character> [<experiment>] <params.csv> --out FILE.gif|FILE.png [--seconds T]}: draws
+ * an episode with no display at all. A GIF is the episode as an animation; a PNG is a vertical strip of snapshots
+ * at evenly spaced times. The episode is the one the optimizer evaluates, drawn by the window's own renderer.
+ */
+@Command(name = "render", mixinStandardHelpOptions = true,
+    description = "Draw an episode to an animated GIF or a PNG strip of snapshots, headless.")
+public final class RenderCommand implements Callable<Integer> {
+  @Parameters(arity = "2..3", paramLabel = "ARGS", description = "<character> [<experiment>] <params.csv>")
+  List<String> args;
+
+  @Option(names = "--out", required = true, paramLabel = "FILE", description = "output .gif or .png")
+  Path out;
+
+  @Option(names = "--seconds", paramLabel = "T", description = "simulated seconds (default: the experiment's)")
+  Double seconds;
+
+  @Option(names = "--width", paramLabel = "PX", description = "frame width (default 640)")
+  int width = 640;
+
+  @Option(names = "--height", paramLabel = "PX", description = "frame height (default 360 for GIF, 200 for PNG)")
+  Integer height;
+
+  @Option(names = "--fps", paramLabel = "N", description = "GIF frames per simulated second (default 20)")
+  int fps = 20;
+
+  @Option(names = "--frames", paramLabel = "N", description = "snapshots in a PNG strip (default 4)")
+  int frames = 4;
+
+  @Option(names = "--no-hud", description = "leave the heads-up display out of a GIF")
+  boolean noHud;
+
+  @Mixin
+  FluidOptions fluid = new FluidOptions();
+
+  /** Runs the command; returns the exit status (0 ok, 2 bad input, 1 failure). */
+  public static int run(String... argv) {
+    CommandLine cl = new CommandLine(new RenderCommand());
+    cl.setExecutionExceptionHandler((e, line, parsed) -> {
+      line.getErr().println("swim-gui render: " + SceneLoader.message(e));
+      return e instanceof InputException || e instanceof IllegalArgumentException ? 2 : 1;
+    });
+    return cl.execute(argv);
+  }
+
+  @Override
+  public Integer call() throws IOException {
+    String character = args.get(0);
+    String experiment = args.size() == 3 ? args.get(1) : ExperimentSpec.DEFAULT;
+    Path params = Path.of(args.get(args.size() - 1));
+    String name = out.getFileName().toString().toLowerCase(Locale.ROOT);
+    boolean gif = name.endsWith(".gif");
+    if (!gif && !name.endsWith(".png")) {
+      throw new IllegalArgumentException("--out must end in .gif or .png, was " + out);
+    }
+    if (width < 16 || (height != null && height < 16) || fps < 1 || frames < 1) {
+      throw new IllegalArgumentException("--width/--height must be >= 16, --fps and --frames >= 1");
+    }
+    EpisodeSettings settings = fluid.settings();
+    Scene scene = Scene.of(character, "render", List.of(new ScenePart(character, experiment, params, null)),
+        CameraHint.DEFAULT);
+    LoadedScene loaded = new SceneLoader(ProjectPaths.locate().library()).load(scene);
+    double t = seconds != null ? seconds : loaded.parts().get(0).experiment().seconds();
+    if (!(t > 0) || Double.isInfinite(t)) {
+      throw new IllegalArgumentException("--seconds must be > 0, was " + t);
+    }
+    Path parent = out.toAbsolutePath().getParent();
+    if (parent != null) {
+      Files.createDirectories(parent);
+    }
+    String title = loaded.parts().get(0).spec().runName(loaded.parts().get(0).experiment()) + "  ("
+        + loaded.parts().get(0).paramsSource() + ")";
+    int written;
+    if (gif) {
+      written = renderGif(loaded, settings, t, height != null ? height : 360, title);
+    } else {
+      written = renderStrip(loaded, settings, t, height != null ? height : 200);
+    }
+    System.out.println("wrote " + out + " (" + written + (gif ? " frames)" : " snapshots)"));
+    return 0;
+  }
+
+  /** Number of GIF frames for {@code seconds} at {@code fps}: one at t = 0 and one per 1/fps after it. */
+  public static int gifFrames(double seconds, int fps) {
+    return (int) Math.floor(seconds * fps + 1e-9) + 1;
+  }
+
+  private int renderGif(LoadedScene loaded, EpisodeSettings settings, double t, int h, String title)
+      throws IOException {
+    Simulation sim = new Simulation(loaded, settings);
+    Camera cam = fitCamera(loaded, settings, t, width, h);
+    boolean follow = cam == null;
+    if (follow) {
+      cam = new Camera(new CameraHint(0, settings.fluid().surfaceHeight(), 100.0 * width / 700));
+      cam.setViewport(width, h);
+    }
+    DrawOptions opt = new DrawOptions();
+    opt.hud = !noHud;
+    FrameRenderer renderer = new FrameRenderer();
+    int n = gifFrames(t, fps);
+    int delay = Math.max(2, (int) Math.round(100.0 / fps));
+    try (GifSequenceWriter writer = new GifSequenceWriter(out, delay)) {
+      for (int k = 0; k < n; k++) {
+        advanceTo(sim, k / (double) fps);
+        if (follow) {
+          cam.followX(sim.episode().swimmer().root().getPosition().x);
+        }
+        writer.write(renderer.image(sim, cam, opt, Overlay.offline(title)));
+      }
+      return writer.frames();
+    }
+  }
+
+  private int renderStrip(LoadedScene loaded, EpisodeSettings settings, double t, int h) throws IOException {
+    Simulation sim = new Simulation(loaded, settings);
+    Camera cam = fitCamera(loaded, settings, t, width, h);
+    boolean follow = cam == null;
+    if (follow) {
+      cam = new Camera(new CameraHint(0, settings.fluid().surfaceHeight(), 100.0 * width / 700));
+      cam.setViewport(width, h);
+    }
+    DrawOptions opt = new DrawOptions();
+    opt.hud = false;
+    FrameRenderer renderer = new FrameRenderer();
+    BufferedImage strip = new BufferedImage(width, h * frames, BufferedImage.TYPE_INT_RGB);
+    Graphics2D g = strip.createGraphics();
+    g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+    for (int k = 0; k < frames; k++) {
+      double at = frames == 1 ? t : k * t / (frames - 1);
+      advanceTo(sim, at);
+      if (follow) {
+        cam.followX(sim.episode().swimmer().root().getPosition().x);
+      }
+      g.drawImage(renderer.image(sim, cam, opt, Overlay.offline("")), 0, k * h, null);
+      g.setFont(new Font(Font.MONOSPACED, Font.BOLD, 13));
+      g.setColor(Palette.TEXT);
+      var s = sim.hud().swimmers().get(0);
+      g.drawString(String.format("t = %5.2f s   x = %6.3f m   v = %6.3f m/s", sim.episode().time(), s.x(),
+          s.speed()), 10, k * h + 20);
+      g.setColor(new Color(0, 0, 0));
+      g.drawLine(0, k * h, width, k * h);
+    }
+    g.dispose();
+    ImageIO.write(strip, "png", out.toFile());
+    return frames;
+  }
+
+  /** Steps until the episode's time reaches {@code time} (to the nearest step), or it blows up. */
+  private static void advanceTo(Simulation sim, double time) {
+    long target = Episode.stepsFor(time, sim.episode().dt());
+    while (sim.episode().steps() < target && sim.step()) {
+      // stepping
+    }
+  }
+
+  /**
+   * A fixed camera that keeps every body in view for the whole episode (found by a dry run), or null if that
+   * would be smaller than 40 px per metre (then the camera follows the character).
+   */
+  private static Camera fitCamera(LoadedScene loaded, EpisodeSettings settings, double t, int w, int h) {
+    Simulation dry = new Simulation(loaded, settings);
+    double minX = Double.POSITIVE_INFINITY;
+    double maxX = Double.NEGATIVE_INFINITY;
+    double minY = Double.POSITIVE_INFINITY;
+    double maxY = Double.NEGATIVE_INFINITY;
+    long steps = Episode.stepsFor(t, dry.episode().dt());
+    for (long k = 0; k <= steps; k++) {
+      var swimmer = dry.episode().swimmer();
+      for (int b = 0; b < swimmer.bodyCount(); b++) {
+        var p = swimmer.body(b).getPosition();
+        minX = Math.min(minX, p.x);
+        maxX = Math.max(maxX, p.x);
+        minY = Math.min(minY, p.y);
+        maxY = Math.max(maxY, p.y);
+      }
+      if (k < steps && !dry.step()) {
+        break;
+      }
+    }
+    double margin = 1.0;
+    double surface = settings.fluid().surfaceHeight();
+    minY = Math.min(minY, surface - 0.5);
+    maxY = Math.max(maxY, surface + 0.5);
+    double scale = Math.min(w / (maxX - minX + 2 * margin), h / (maxY - minY + 2 * margin));
+    scale = Math.min(scale, 160);
+    if (!(scale >= 40)) {
+      return null;
+    }
+    Camera cam = new Camera(new CameraHint((minX + maxX) / 2, (minY + maxY) / 2, scale));
+    cam.setViewport(w, h);
+    return cam;
+  }
+}

@@ -1,0 +1,39 @@
+package org.swim2d.gui.scene;
+
+import java.awt.Color;
+import java.util.List;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+
+/**
+ * A scene with its files read and checked: each character's spec, experiment and parameter vector.
+ *
+ * @param scene what was loaded
+ * @param parts one per character, in scene order (the first is the one the HUD's cost scores)
+ */
+public record LoadedScene(Scene scene, List<Part> parts) {
+  /**
+   * One loaded character.
+   *
+   * @param spec the character
+   * @param experiment the experiment that scores it
+   * @param params its parameter vector (the caller's copy)
+   * @param paramsSource where the vector came from: a file name or "start vector"
+   * @param color colour for its bodies that have none of their own
+   */
+  public record Part(CharacterSpec spec, ExperimentSpec experiment, double[] params, String paramsSource,
+      Color color) {
+    public Part {
+      params = params.clone();
+    }
+
+    @Override
+    public double[] params() {
+      return params.clone();
+    }
+  }
+
+  public LoadedScene {
+    parts = List.copyOf(parts);
+  }
+}

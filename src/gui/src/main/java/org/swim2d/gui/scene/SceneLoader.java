@@ -1,0 +1,98 @@
+package org.swim2d.gui.scene;
+
+import java.awt.Color;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.swim2d.control.InputException;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.gui.view.Palette;
+import org.swim2d.optimize.io.ParameterFile;
+
+/**
+ * Reads a scene's character and parameter files. Every problem becomes one line of text (the file, the line or
+ * JSON path, what is wrong), which the window shows in a dialog while it keeps running.
+ */
+public final class SceneLoader {
+  private final CharacterLibrary library;
+
+  public SceneLoader(CharacterLibrary library) {
+    this.library = library;
+  }
+
+  /** Either the loaded scene or the one-line reason it could not be loaded. */
+  public record Outcome(LoadedScene scene, String error) {
+    public boolean ok() {
+      return scene != null;
+    }
+  }
+
+  /** Loads {@code scene}; never throws for bad input. */
+  public Outcome tryLoad(Scene scene) {
+    try {
+      return new Outcome(load(scene), null);
+    } catch (RuntimeException e) {
+      return new Outcome(null, message(e));
+    }
+  }
+
+  /** Loads {@code scene}, or throws {@link InputException} (or another runtime exception) on bad input. */
+  public LoadedScene load(Scene scene) {
+    List<LoadedScene.Part> parts = new ArrayList<>();
+    for (int i = 0; i < scene.parts().size(); i++) {
+      ScenePart p = scene.parts().get(i);
+      CharacterSpec spec = library.load(p.character());
+      ExperimentSpec experiment = spec.experiment(p.experiment());
+      double[] params;
+      String source;
+      if (p.params() == null) {
+        params = startVector(spec, experiment);
+        source = "start vector";
+      } else {
+        params = ParameterFile.read(p.params(), spec.layout()).toArray();
+        source = p.params().getFileName().toString();
+      }
+      Color color = p.color() != null ? p.color() : Palette.character(i);
+      parts.add(new LoadedScene.Part(spec, experiment, params, source, color));
+    }
+    return new LoadedScene(scene, parts);
+  }
+
+  /** The search's start vector: the experiment's initial value in every slot. */
+  public static double[] startVector(CharacterSpec spec, ExperimentSpec experiment) {
+    double[] x = new double[spec.layout().size()];
+    Arrays.fill(x, experiment.initialValue());
+    return x;
+  }
+
+  /** The one-line message of an input problem (first line of the message, with the exception type if none). */
+  public static String message(Throwable e) {
+    String m = e.getMessage();
+    if (m == null || m.isBlank()) {
+      m = e.getClass().getSimpleName();
+    } else if (!(e instanceof InputException) && !(e instanceof IllegalArgumentException)) {
+      m = e.getClass().getSimpleName() + ": " + m;
+    }
+    int nl = m.indexOf('\n');
+    return (nl >= 0 ? m.substring(0, nl) : m).strip();
+  }
+
+  /** Reads the {@code # key: value} comment lines at the top of a swim2d parameter file (empty if none). */
+  public static java.util.Map<String, String> metadata(Path file) {
+    java.util.Map<String, String> m = new java.util.LinkedHashMap<>();
+    try (var lines = java.nio.file.Files.lines(file)) {
+      lines.map(String::strip).takeWhile(l -> l.startsWith("#") || l.isEmpty()).forEach(l -> {
+        int colon = l.indexOf(':');
+        if (l.startsWith("#") && colon > 1) {
+          m.put(l.substring(1, colon).strip(), l.substring(colon + 1).strip());
+        }
+      });
+    } catch (java.io.IOException | java.io.UncheckedIOException e) {
+      // unreadable: the loader will say why
+    }
+    return m;
+  }
+}

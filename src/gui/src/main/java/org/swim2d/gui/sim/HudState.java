@@ -1,0 +1,28 @@
+package org.swim2d.gui.sim;
+
+import java.util.List;
+import org.swim2d.optimize.cost.CostTerms;
+import org.swim2d.optimize.cost.EpisodeResult;
+
+/**
+ * A snapshot of the heads-up display: time, each character's numbers, and the cost so far of the first character's
+ * experiment with its terms.
+ *
+ * @param time simulated time, s
+ * @param steps world steps taken
+ * @param swimmers one entry per character
+ * @param experiment the scored experiment's name, or null for a scene without characters
+ * @param episodeSeconds the experiment's episode length, s
+ * @param terms cost terms so far (displacement for the current position), or null without characters
+ * @param cost their sum, or the blow-up penalty
+ * @param atEnd the result frozen at the end of the experiment's episode (what {@code swim-optimize evaluate} prints
+ *     for the same file when {@code pristine}), or null before the end
+ * @param blownUp the simulation blew up and stopped
+ * @param pristine nothing changed the episode since its start: default fluid and stepping, no grab, no toggles
+ */
+public record HudState(double time, long steps, List<SwimmerStats> swimmers, String experiment,
+    double episodeSeconds, CostTerms terms, double cost, EpisodeResult atEnd, boolean blownUp, boolean pristine) {
+  public HudState {
+    swimmers = List.copyOf(swimmers);
+  }
+}

@@ -1,0 +1,208 @@
+package org.swim2d.gui.sim;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.jbox2d.collision.shapes.PolygonShape;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.BodyDef;
+import org.jbox2d.dynamics.BodyType;
+import org.jbox2d.dynamics.joints.RevoluteJointDef;
+import org.swim2d.control.Episode;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.SwimStatistics;
+import org.swim2d.control.Swimmer;
+import org.swim2d.gui.scene.LoadedScene;
+import org.swim2d.gui.scene.Scene;
+import org.swim2d.optimize.cost.CostFunction;
+import org.swim2d.optimize.cost.CostTerms;
+import org.swim2d.optimize.cost.EpisodeResult;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.SwimWorld;
+import org.swim2d.physics.WorldSettings;
+
+/**
+ * A loaded scene being stepped: the optimizer's own {@link Episode} (built by the same {@link Evaluator} for a
+ * one-character scene) with the same observers, {@link CostFunction} and {@link SwimStatistics}, so at the end of
+ * the experiment's episode the HUD's cost is what {@code swim-optimize evaluate} prints. No Swing here: the
+ * window, the render command and the tests all step this class.
+ */
+public final class Simulation {
+  private final LoadedScene scene;
+  private final EpisodeSettings reference;
+  private EpisodeSettings settings;
+
+  private Episode episode;
+  private Interaction interaction;
+  private CostFunction cost;
+  private SwimStatistics[] stats;
+  private EpisodeResult atEnd;
+  private boolean pristine;
+  private long endStep;
+
+  /** A simulation whose settings are also its reference (the render command: flags as evaluate takes them). */
+  public Simulation(LoadedScene scene, EpisodeSettings settings) {
+    this(scene, settings, settings);
+  }
+
+  /**
+   * @param settings fluid and stepping to start with
+   * @param reference the settings {@code swim-optimize evaluate} would use; the HUD calls an episode pristine only
+   *     while it runs with exactly these and nobody touched it
+   */
+  public Simulation(LoadedScene scene, EpisodeSettings settings, EpisodeSettings reference) {
+    this.scene = Objects.requireNonNull(scene, "scene");
+    this.reference = Objects.requireNonNull(reference, "reference");
+    this.settings = Objects.requireNonNull(settings, "settings");
+    reset();
+  }
+
+  /** Starts the episode again from t = 0 with the current fluid and stepping. */
+  public void reset() {
+    List<LoadedScene.Part> parts = scene.parts();
+    if (parts.size() == 1) {
+      LoadedScene.Part p = parts.get(0);
+      episode = new Evaluator(p.spec(), p.experiment(), settings).newEpisode(p.params());
+    } else {
+      List<Episode.Entry> entries = new ArrayList<>();
+      for (LoadedScene.Part p : parts) {
+        entries.add(new Episode.Entry(p.spec(), p.params()));
+      }
+      episode = new Episode(settings, entries);
+    }
+    if (scene.scene().extra() == Scene.Extra.PADDLE_WHEEL) {
+      addPaddleWheel(episode.world());
+    }
+    stats = new SwimStatistics[parts.size()];
+    if (!parts.isEmpty()) {
+      cost = new CostFunction(parts.get(0).experiment());
+      episode.observe(cost);
+    } else {
+      cost = null;
+    }
+    for (int i = 0; i < stats.length; i++) {
+      stats[i] = new SwimStatistics(i);
+      episode.observe(stats[i]);
+    }
+    interaction = new Interaction(episode.world().world());
+    atEnd = null;
+    pristine = settings.equals(reference);
+    endStep = parts.isEmpty() ? Long.MAX_VALUE : Episode.stepsFor(parts.get(0).experiment().seconds(), episode.dt());
+  }
+
+  /**
+   * One step of the episode. Returns false when it cannot advance (it blew up). At the experiment's episode
+   * length the result is frozen for the HUD.
+   */
+  public boolean step() {
+    boolean ok = episode.step();
+    interaction.removeFallenBombs();
+    if (cost != null && atEnd == null && (!ok || episode.steps() == endStep)) {
+      atEnd = Evaluator.result(episode, cost, stats[0]);
+    }
+    return ok;
+  }
+
+  /** Changes the fluid from the next step on (facts section 10: the controller re-reads it every step). */
+  public void setFluid(FluidParams fluid) {
+    if (!fluid.equals(settings.fluid())) {
+      settings = settings.withFluid(fluid);
+      episode.world().fluid().setParams(fluid);
+      pristine = false;
+    }
+  }
+
+  /** Changes Hz, iterations, warm starting or continuous collision from the next step on. */
+  public void setWorldSettings(WorldSettings world) {
+    if (!world.equals(settings.world())) {
+      settings = settings.withWorld(world);
+      episode.setWorldSettings(world);
+      pristine = false;
+      endStep = Long.MAX_VALUE; // the step count no longer marks the experiment's end
+    }
+  }
+
+  /** Marks the episode as touched by the user (a grab, a static toggle): its cost no longer is the evaluator's. */
+  public void touched() {
+    pristine = false;
+  }
+
+  public LoadedScene scene() {
+    return scene;
+  }
+
+  public Episode episode() {
+    return episode;
+  }
+
+  public SwimWorld world() {
+    return episode.world();
+  }
+
+  public Interaction interaction() {
+    return interaction;
+  }
+
+  public EpisodeSettings settings() {
+    return settings;
+  }
+
+  /** The experiment's episode length, s (10 for a scene without characters). */
+  public double episodeSeconds() {
+    return scene.parts().isEmpty() ? 10 : scene.parts().get(0).experiment().seconds();
+  }
+
+  /** True once the experiment's episode length has been run (or the simulation blew up). */
+  public boolean pastEnd() {
+    return atEnd != null || episode.blownUp() || episode.time() >= episodeSeconds() - episode.dt() / 2;
+  }
+
+  /** The result frozen at the experiment's end, or null. */
+  public EpisodeResult resultAtEnd() {
+    return atEnd;
+  }
+
+  /** The HUD's numbers now. */
+  public HudState hud() {
+    List<SwimmerStats> list = new ArrayList<>();
+    for (int i = 0; i < stats.length; i++) {
+      Swimmer s = episode.swimmer(i);
+      LoadedScene.Part p = scene.parts().get(i);
+      String name = p.experiment().isDefault() ? p.spec().id() : p.spec().id() + " " + p.experiment().name();
+      list.add(new SwimmerStats(name, p.color(), s.root().getPosition().x - s.startX(),
+          s.root().getLinearVelocity().x, stats[i].meanSpeed(), stats[i].energy(), stats[i].maxAngleDeviation()));
+    }
+    CostTerms terms = null;
+    double total = Double.NaN;
+    String experiment = null;
+    if (cost != null) {
+      EpisodeResult now = Evaluator.result(episode, cost, stats[0]);
+      terms = now.terms();
+      total = now.cost();
+      experiment = scene.parts().get(0).experiment().name();
+    }
+    return new HudState(episode.time(), episode.steps(), list, experiment, episodeSeconds(), terms, total, atEnd,
+        episode.blownUp(), pristine);
+  }
+
+  /** The original's debugging scene: a static pivot at (0, 10) with a 1 x 8 board (density 2) hinged at its centre. */
+  private static void addPaddleWheel(SwimWorld world) {
+    BodyDef pivotDef = new BodyDef();
+    pivotDef.type = BodyType.STATIC;
+    pivotDef.position.set(0, 10);
+    PolygonShape pivotShape = new PolygonShape();
+    pivotShape.setAsBox(0.2f, 0.2f);
+    Body pivot = world.createBody(pivotDef, pivotShape, 1, false);
+    BodyDef boardDef = new BodyDef();
+    boardDef.type = BodyType.DYNAMIC;
+    boardDef.position.set(0, 10);
+    PolygonShape boardShape = new PolygonShape();
+    boardShape.setAsBox(0.5f, 4f);
+    Body board = world.createBody(boardDef, boardShape, 2, true);
+    RevoluteJointDef hinge = new RevoluteJointDef();
+    hinge.initialize(pivot, board, new Vec2(0, 10));
+    world.world().createJoint(hinge);
+  }
+}

@@ -1,0 +1,17 @@
+package org.swim2d.gui.sim;
+
+import java.awt.Color;
+
+/**
+ * What the HUD and the stats text show of one character (facts section 11, with the corrected samples).
+ *
+ * @param name the character's id (and experiment)
+ * @param color its scene colour
+ * @param x root displacement from its start, m
+ * @param speed current forward speed of the root, m/s
+ * @param meanSpeed sum of v_x dt over the time so far, divided by it, m/s
+ * @param energy sum over steps and joints of |tau_j| so far, N·m
+ * @param maxAngleDeviation largest |theta - theta_0| of the root so far, rad
+ */
+public record SwimmerStats(String name, Color color, double x, double speed, double meanSpeed, double energy,
+    double maxAngleDeviation) {}

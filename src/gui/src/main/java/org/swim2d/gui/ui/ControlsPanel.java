@@ -1,0 +1,327 @@
+package org.swim2d.gui.ui;
+
+import java.awt.Dimension;
+import java.nio.file.Path;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
+import javax.swing.Box;
+import javax.swing.BoxLayout;
+import javax.swing.DefaultComboBoxModel;
+import javax.swing.DefaultListCellRenderer;
+import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JFileChooser;
+import javax.swing.JLabel;
+import javax.swing.JList;
+import javax.swing.JPanel;
+import javax.swing.JSpinner;
+import javax.swing.SpinnerNumberModel;
+import javax.swing.filechooser.FileNameExtensionFilter;
+import org.swim2d.gui.scene.Scene;
+import org.swim2d.gui.sim.PlaybackClock;
+import org.swim2d.gui.view.DrawOptions;
+import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.WorldSettings;
+
+/**
+ * The side panel, grouped Scene / Fluid / Simulation / Drawing (the Optimize group is its own class). Every
+ * control has a tooltip; fluid and stepping changes go to the running episode at once.
+ */
+public final class ControlsPanel extends JPanel {
+  private final SwimApp app;
+  private final JComboBox<Scene> scenes = new JComboBox<>();
+  private final JLabel sceneInfo = new JLabel(" ");
+  private final JButton pause = new JButton("Pause");
+  private final JButton record = new JButton("Record...");
+  private final JComboBox<String> speed = new JComboBox<>();
+  private final JCheckBox follow = new JCheckBox("Camera follows the character");
+  private final JCheckBox loop = new JCheckBox("Loop at the episode's end");
+  private final JCheckBox help = new JCheckBox("Help overlay (H)");
+  private FloatControl density;
+  private FloatControl drag;
+  private FloatControl exponent;
+  private FloatControl buoyancy;
+  private FloatControl flow;
+  private FloatControl liftCoefficient;
+  private final JCheckBox lift = new JCheckBox("Lift");
+  private FloatControl hz;
+  private final JSpinner velocityIterations = new JSpinner(new SpinnerNumberModel(8, 1, 100, 1));
+  private final JSpinner positionIterations = new JSpinner(new SpinnerNumberModel(3, 0, 100, 1));
+  private final JCheckBox warm = new JCheckBox("Warm starting");
+  private final JCheckBox continuous = new JCheckBox("Continuous collision");
+  private boolean syncing;
+
+  public ControlsPanel(SwimApp app, JPanel optimize) {
+    this.app = app;
+    setLayout(new BoxLayout(this, BoxLayout.Y_AXIS));
+    add(sceneSection());
+    add(fluidSection());
+    add(simulationSection());
+    add(drawingSection());
+    add(optimize);
+    add(Box.createVerticalGlue());
+    app.addListener(this::sync);
+    sync();
+  }
+
+  private Section sceneSection() {
+    Section s = new Section("Scene");
+    scenes.setRenderer(new DefaultListCellRenderer() {
+      @Override
+      public java.awt.Component getListCellRendererComponent(JList<?> list, Object value, int index,
+          boolean selected, boolean focus) {
+        Scene sc = (Scene) value;
+        String text = sc == null ? "" : index >= 0 ? sc.category() + ":  " + sc.name() : sc.name();
+        return super.getListCellRendererComponent(list, text, index, selected, focus);
+      }
+    });
+    scenes.setMaximumRowCount(24);
+    scenes.setFocusable(false);
+    scenes.addActionListener(e -> {
+      if (!syncing && scenes.getSelectedItem() instanceof Scene sc && !sc.equals(app.scene())) {
+        if (!app.load(sc)) {
+          sync();
+        }
+      }
+    });
+    s.add(scenes, "Every character and experiment with its params/ file, the multi-character scenes, "
+        + "runs/*/params.csv and opened files ([ and ] step through them)");
+    s.add(sceneInfo, "Where the scene's parameters come from");
+    JButton open = new JButton("Open parameters...");
+    open.setToolTipText("Load a parameter file (the swim2d format or the original's one value per line)");
+    open.addActionListener(e -> chooseParameters());
+    JButton rescan = new JButton("Rescan");
+    rescan.setToolTipText("Read characters/, params/ and runs/ again (new runs appear)");
+    rescan.addActionListener(e -> app.rescan());
+    s.row(open, rescan);
+    return s;
+  }
+
+  private Section fluidSection() {
+    Section s = new Section("Fluid");
+    FluidParams f = app.fluid();
+    density = s.add(new FloatControl("Density", 0, 5, 0.05, f.density(),
+        "Fluid density rho, kg/m^2 (default 1.1): buoyancy is rho C_b A g (eq. 1)"), null);
+    drag = s.add(new FloatControl("Drag", 0, 100, 0.05, f.dragCoefficient(),
+        "Drag coefficient C_d of eq. 2 (default 0.7)"), null);
+    exponent = s.add(new FloatControl("Drag exponent", 1, 2, 0.05, f.dragExponent(),
+        "Exponent p of eq. 2: 1 (linear, default) to 2 (quadratic)"), null);
+    buoyancy = s.add(new FloatControl("Buoyancy scale", 0, 3, 0.05, f.buoyancyScale(),
+        "Buoyancy scale C_b of eq. 1 (default 1)"), null);
+    flow = s.add(new FloatControl("Flow", -10, 10, 0.1, f.flowVelocity(),
+        "Horizontal fluid velocity, m/s (default 0, still water)"), null);
+    liftCoefficient = s.add(new FloatControl("Lift coefficient", 0, 5, 0.05, 1,
+        "Lift coefficient C_L, used while Lift is on"), null);
+    lift.setToolTipText("Lift perpendicular to the flow on each leading edge (off in the original)");
+    JButton reset = new JButton("Reset fluid");
+    reset.setToolTipText("Back to the defaults: density 1.1, drag 0.7, p 1, C_b 1, no flow, no lift");
+    reset.addActionListener(e -> app.setFluid(FluidParams.water()));
+    s.row(lift, reset);
+    for (FloatControl c : new FloatControl[] {density, drag, exponent, buoyancy, flow, liftCoefficient}) {
+      c.onChange(v -> pushFluid());
+    }
+    lift.addActionListener(e -> pushFluid());
+    return s;
+  }
+
+  private void pushFluid() {
+    if (syncing) {
+      return;
+    }
+    FluidParams f = app.fluid().withDensity(density.value()).withDragCoefficient(drag.value())
+        .withDragExponent(exponent.value()).withBuoyancyScale(buoyancy.value()).withFlowVelocity(flow.value())
+        .withLiftCoefficient(lift.isSelected() ? liftCoefficient.value() : 0);
+    app.setFluid(f);
+  }
+
+  private Section simulationSection() {
+    Section s = new Section("Simulation");
+    pause.setToolTipText("Pause or resume (P); pausing stops a recording");
+    pause.addActionListener(e -> app.togglePause());
+    JButton step = new JButton("Step");
+    step.setToolTipText("Pause and advance one step (S)");
+    step.addActionListener(e -> app.stepOnce());
+    JButton reset = new JButton("Reset");
+    reset.setToolTipText("Re-read the scene's files and start again at t = 0 (R)");
+    reset.addActionListener(e -> app.reset());
+    s.row(pause, step, reset);
+    for (double v : PlaybackClock.SPEEDS) {
+      speed.addItem(label(v));
+    }
+    speed.setFocusable(false);
+    speed.setToolTipText("Playback speed, times real time (, and .): only how many steps are shown per frame");
+    speed.addActionListener(e -> {
+      if (!syncing) {
+        app.setSpeed(PlaybackClock.SPEEDS[speed.getSelectedIndex()]);
+      }
+    });
+    record.setToolTipText("Record PNG frames and an animated GIF into a folder you choose (created if missing)");
+    record.addActionListener(e -> toggleRecording());
+    s.row(new JLabel("Speed"), speed, record);
+    hz = s.add(new FloatControl("Hz", 1, 400, 1, app.world().hz(),
+        "Steps per simulated second (default 60); changing it changes the episode"), null);
+    hz.onChange(v -> pushWorld());
+    velocityIterations.setToolTipText("Constraint-solver velocity iterations per step (default 8)");
+    positionIterations.setToolTipText("Constraint-solver position iterations per step (default 3)");
+    velocityIterations.addChangeListener(e -> pushWorld());
+    positionIterations.addChangeListener(e -> pushWorld());
+    s.row(new JLabel("Vel iters"), velocityIterations, new JLabel("Pos iters"), positionIterations);
+    warm.setToolTipText("Reuse last step's impulses (JBox2D warm starting; default on)");
+    continuous.setToolTipText("Time-of-impact sub-stepping (default on; nothing collides here)");
+    warm.addActionListener(e -> pushWorld());
+    continuous.addActionListener(e -> pushWorld());
+    s.row(warm, continuous);
+    follow.setToolTipText("Keep the character in the middle of the view (F); dragging the view turns it off");
+    follow.addActionListener(e -> app.setFollow(follow.isSelected()));
+    s.add(follow, null);
+    loop.setToolTipText("Start the episode again when it reaches the experiment's length");
+    loop.addActionListener(e -> app.setLoop(loop.isSelected()));
+    s.add(loop, null);
+    return s;
+  }
+
+  private void pushWorld() {
+    if (syncing) {
+      return;
+    }
+    WorldSettings w = app.world().withHz(hz.value())
+        .withVelocityIterations((Integer) velocityIterations.getValue())
+        .withPositionIterations((Integer) positionIterations.getValue())
+        .withWarmStarting(warm.isSelected()).withContinuousCollision(continuous.isSelected());
+    app.setWorld(w);
+  }
+
+  private Section drawingSection() {
+    Section s = new Section("Drawing");
+    DrawOptions d = app.draw();
+    JPanel grid = new JPanel(new java.awt.GridLayout(0, 2));
+    check(grid, "Water", () -> d.water, v -> d.water = v, "The fluid below the surface");
+    check(grid, "Bodies", () -> d.bodies, v -> d.bodies = v, "Each character's bodies in its colour");
+    check(grid, "Joints", () -> d.joints, v -> d.joints = v, "Revolute joints: anchors and body links");
+    check(grid, "Drag vectors", () -> d.dragVectors, v -> d.dragVectors = v,
+        "Drag force at each leading sample point (yellow; 0.5 m per N)");
+    check(grid, "Submerged", () -> d.submerged, v -> d.submerged = v,
+        "Each body's submerged polygon, as the fluid clipped it");
+    check(grid, "Buoyancy", () -> d.buoyancy, v -> d.buoyancy = v,
+        "Buoyant force at each submerged centroid (green; 0.2 m per N)");
+    check(grid, "Lift vectors", () -> d.liftVectors, v -> d.liftVectors = v, "Lift forces (pink), when lift is on");
+    check(grid, "Shoulder phase", () -> d.shoulderPhase, v -> d.shoulderPhase = v,
+        "The human's right-shoulder phase, which drives its other joints");
+    check(grid, "Grid", () -> d.grid, v -> d.grid = v, "Metre grid, so motion shows with the camera following");
+    check(grid, "HUD", () -> d.hud, v -> d.hud = v, "Time, x, speeds, energy, cost so far and its terms");
+    check(grid, "Stats", () -> d.stats, v -> d.stats = v,
+        "Frame rate, body/contact/joint/proxy counts, and each character's statistics");
+    help.setToolTipText("The keys and mouse gestures (H or F1)");
+    help.setFocusable(false);
+    help.addActionListener(e -> {
+      d.help = help.isSelected();
+      app.drawingChanged();
+    });
+    grid.add(help);
+    s.add(grid, null);
+    return s;
+  }
+
+  private static void check(JPanel panel, String name, Supplier<Boolean> get, Consumer<Boolean> set,
+      String tooltip) {
+    JCheckBox box = new JCheckBox(name, get.get());
+    box.setToolTipText(tooltip);
+    box.setFocusable(false);
+    box.addActionListener(e -> set.accept(box.isSelected()));
+    panel.add(box);
+  }
+
+  private static String label(double v) {
+    return (v == Math.rint(v) ? Long.toString((long) v) : Double.toString(v)) + "x";
+  }
+
+  private void chooseParameters() {
+    JFileChooser chooser = new JFileChooser(app.registry().paths().params().toFile());
+    chooser.setFileFilter(new FileNameExtensionFilter("Parameter files (*.csv)", "csv"));
+    if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+      app.openParameters(chooser.getSelectedFile().toPath());
+    }
+  }
+
+  private void toggleRecording() {
+    if (app.recording()) {
+      app.stopRecording();
+      app.setPaused(true);
+      return;
+    }
+    JFileChooser chooser = new JFileChooser(app.registry().paths().root().toFile());
+    chooser.setDialogTitle("Folder for the frames and the GIF (created if missing)");
+    chooser.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
+    chooser.setSelectedFile(app.registry().paths().root().resolve("recordings").toFile());
+    if (chooser.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
+      Path folder = chooser.getSelectedFile().toPath();
+      app.startRecording(folder);
+    }
+  }
+
+  /** Brings every control in line with the app's state (after a scene load, a key, a reset of the fluid). */
+  private void sync() {
+    syncing = true;
+    try {
+      DefaultComboBoxModel<Scene> model = new DefaultComboBoxModel<>();
+      app.scenes().forEach(model::addElement);
+      if (!app.scenes().contains(app.scene())) {
+        model.addElement(app.scene());
+      }
+      if (!sameItems(model)) {
+        scenes.setModel(model);
+      }
+      scenes.setSelectedItem(app.scene());
+      var parts = app.simulation().scene().parts();
+      sceneInfo.setText(parts.isEmpty() ? "no characters" : parts.size() == 1
+          ? "parameters: " + parts.get(0).paramsSource() : parts.size() + " characters");
+      pause.setText(app.paused() ? "Resume" : "Pause");
+      record.setText(app.recording() ? "Stop recording" : "Record...");
+      for (int i = 0; i < PlaybackClock.SPEEDS.length; i++) {
+        if (PlaybackClock.SPEEDS[i] == app.speed()) {
+          speed.setSelectedIndex(i);
+        }
+      }
+      follow.setSelected(app.follow());
+      loop.setSelected(app.loop());
+      help.setSelected(app.draw().help);
+      FluidParams f = app.fluid();
+      density.setValue(f.density());
+      drag.setValue(f.dragCoefficient());
+      exponent.setValue(f.dragExponent());
+      buoyancy.setValue(f.buoyancyScale());
+      flow.setValue(f.flowVelocity());
+      lift.setSelected(f.liftCoefficient() > 0);
+      if (f.liftCoefficient() > 0) {
+        liftCoefficient.setValue(f.liftCoefficient());
+      }
+      WorldSettings w = app.world();
+      hz.setValue(w.hz());
+      velocityIterations.setValue(w.velocityIterations());
+      positionIterations.setValue(w.positionIterations());
+      warm.setSelected(w.warmStarting());
+      continuous.setSelected(w.continuousCollision());
+    } finally {
+      syncing = false;
+    }
+  }
+
+  private boolean sameItems(DefaultComboBoxModel<Scene> model) {
+    if (model.getSize() != scenes.getItemCount()) {
+      return false;
+    }
+    for (int i = 0; i < model.getSize(); i++) {
+      if (!model.getElementAt(i).equals(scenes.getItemAt(i))) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  @Override
+  public Dimension getPreferredSize() {
+    Dimension d = super.getPreferredSize();
+    return new Dimension(Math.max(d.width, 360), d.height);
+  }
+}

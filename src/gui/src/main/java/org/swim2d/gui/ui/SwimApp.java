@@ -1,0 +1,456 @@
+package org.swim2d.gui.ui;
+
+import java.awt.Component;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import java.util.concurrent.CopyOnWriteArrayList;
+import javax.swing.JOptionPane;
+import org.jbox2d.common.Vec2;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.gui.record.Recorder;
+import org.swim2d.gui.scene.CameraHint;
+import org.swim2d.gui.scene.LoadedScene;
+import org.swim2d.gui.scene.Scene;
+import org.swim2d.gui.scene.SceneLoader;
+import org.swim2d.gui.scene.SceneRegistry;
+import org.swim2d.gui.sim.PlaybackClock;
+import org.swim2d.gui.sim.Simulation;
+import org.swim2d.gui.view.Camera;
+import org.swim2d.gui.view.DrawOptions;
+import org.swim2d.gui.view.FrameRenderer;
+import org.swim2d.gui.view.Overlay;
+import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.WorldSettings;
+
+/**
+ * The window's state and actions, on the Swing thread: the scene list and the current {@link Simulation}, pause,
+ * single step and playback speed, camera and drawing options, the live fluid and stepping settings (kept across
+ * scenes, as the original's sliders), recording, and the one-line error dialogs. The panels and the world view
+ * call these actions; nothing here draws.
+ */
+public final class SwimApp {
+  /** Told when the scene, the pause state or the settings change, so the panels can follow. */
+  public interface Listener {
+    void changed();
+  }
+
+  private final SceneRegistry registry;
+  private final SceneLoader loader;
+  private final List<Scene> scenes = new ArrayList<>();
+  private final List<Listener> listeners = new CopyOnWriteArrayList<>();
+  private final Camera camera = new Camera(CameraHint.DEFAULT);
+  private final DrawOptions draw = new DrawOptions();
+  private final PlaybackClock clock = new PlaybackClock();
+  private final FrameRenderer renderer = new FrameRenderer();
+  private final Random random = new Random(1);
+
+  private Component dialogParent;
+  private Scene scene;
+  private Simulation sim;
+  private boolean paused;
+  private boolean follow = true;
+  private boolean loop;
+  private FluidParams fluid = FluidParams.water();
+  private WorldSettings world = WorldSettings.defaults();
+  private Recorder recorder;
+  private String status;
+  private String lastError;
+  private double fps;
+
+  public SwimApp(SceneRegistry registry) {
+    this.registry = registry;
+    this.loader = new SceneLoader(registry.paths().library());
+    scenes.addAll(registry.scan());
+    sim = new Simulation(new LoadedScene(Scene.of("empty", "", List.of(), CameraHint.DEFAULT), List.of()),
+        settings(), EpisodeSettings.defaults());
+    scene = sim.scene().scene();
+  }
+
+  /** Where error dialogs appear; null shows none (headless tests read {@link #lastError()}). */
+  public void setDialogParent(Component parent) {
+    dialogParent = parent;
+  }
+
+  public void addListener(Listener l) {
+    listeners.add(l);
+  }
+
+  private void fire() {
+    listeners.forEach(Listener::changed);
+  }
+
+  // ---- Scenes ----
+
+  public List<Scene> scenes() {
+    return List.copyOf(scenes);
+  }
+
+  public Scene scene() {
+    return scene;
+  }
+
+  public Simulation simulation() {
+    return sim;
+  }
+
+  public SceneRegistry registry() {
+    return registry;
+  }
+
+  /** Loads {@code s} and makes it current; on bad input shows the one-line error and keeps the current scene. */
+  public boolean load(Scene s) {
+    SceneLoader.Outcome outcome = loader.tryLoad(s);
+    if (!outcome.ok()) {
+      error(outcome.error());
+      return false;
+    }
+    show(outcome.scene(), s);
+    return true;
+  }
+
+  /** Makes an already loaded scene current (the optimizer's best-so-far). */
+  public void show(LoadedScene loaded, Scene s) {
+    if (!scenes.contains(s) && !s.category().isEmpty()) {
+      scenes.add(s);
+    }
+    boolean sameScene = scene != null && scene.equals(s);
+    scene = s;
+    sim = new Simulation(loaded, settings(), EpisodeSettings.defaults());
+    if (!sameScene) {
+      camera.set(s.camera());
+    }
+    clock.clear();
+    fire();
+  }
+
+  public boolean next(int direction) {
+    if (scenes.isEmpty()) {
+      return false;
+    }
+    int i = scenes.indexOf(scene);
+    int n = scenes.size();
+    int k = Math.floorMod((i < 0 ? 0 : i) + direction, n);
+    return load(scenes.get(k));
+  }
+
+  /** Opens a parameter file picked by the user: its character from its comments or name, else the current one. */
+  public boolean openParameters(Path file) {
+    String character = "tadpole";
+    String experiment = ExperimentSpec.DEFAULT;
+    if (!sim.scene().parts().isEmpty()) {
+      LoadedScene.Part p = sim.scene().parts().get(0);
+      character = p.spec().id();
+      experiment = p.experiment().name();
+    }
+    return load(registry.forFile(file, character, experiment));
+  }
+
+  /** Scans the folders again (new runs appear). */
+  public void rescan() {
+    List<Scene> extra = scenes.stream().filter(s -> s.category().equals(SceneRegistry.OPENED)).toList();
+    scenes.clear();
+    scenes.addAll(registry.scan());
+    scenes.addAll(extra);
+    fire();
+  }
+
+  /** The original's reset: re-reads the scene's files and starts again; on bad input restarts what is loaded. */
+  public void reset() {
+    SceneLoader.Outcome outcome = scenes.contains(scene) ? loader.tryLoad(scene) : null;
+    if (outcome != null && outcome.ok()) {
+      sim = new Simulation(outcome.scene(), settings(), EpisodeSettings.defaults());
+    } else {
+      if (outcome != null) {
+        error(outcome.error());
+      }
+      sim.reset();
+    }
+    clock.clear();
+    fire();
+  }
+
+  // ---- Playback ----
+
+  /** Advances by {@code realSeconds} of wall time unless paused; records a frame if anything moved. */
+  public int tick(double realSeconds) {
+    if (paused) {
+      return 0;
+    }
+    int n = clock.stepsFor(realSeconds, sim.episode().dt());
+    for (int k = 0; k < n; k++) {
+      if (loop && sim.pastEnd()) {
+        sim.reset();
+      }
+      if (!sim.step()) {
+        break;
+      }
+    }
+    if (n > 0) {
+      afterSteps();
+    }
+    return n;
+  }
+
+  public void stepOnce() {
+    if (!paused) {
+      setPaused(true);
+    }
+    sim.step();
+    afterSteps();
+    fire();
+  }
+
+  private void afterSteps() {
+    if (follow) {
+      followCamera();
+    }
+    if (recorder != null) {
+      try {
+        recorder.capture(frame(false));
+      } catch (RuntimeException e) {
+        stopRecording();
+        error("recording stopped: " + SceneLoader.message(e));
+      }
+    }
+  }
+
+  /** Centres the camera on the characters' mean root x. */
+  public void followCamera() {
+    var e = sim.episode();
+    if (e.swimmerCount() == 0) {
+      return;
+    }
+    double x = 0;
+    for (int i = 0; i < e.swimmerCount(); i++) {
+      x += e.swimmer(i).root().getPosition().x;
+    }
+    camera.followX(x / e.swimmerCount());
+  }
+
+  public boolean paused() {
+    return paused;
+  }
+
+  /** Pauses or resumes; pausing also stops a recording, as in the original. */
+  public void setPaused(boolean p) {
+    paused = p;
+    if (p && recorder != null) {
+      stopRecording();
+    }
+    clock.clear();
+    fire();
+  }
+
+  public void togglePause() {
+    setPaused(!paused);
+  }
+
+  public double speed() {
+    return clock.speed();
+  }
+
+  public void setSpeed(double s) {
+    clock.setSpeed(s);
+    fire();
+  }
+
+  /** One step up or down the list of speeds. */
+  public void changeSpeed(int direction) {
+    double[] speeds = PlaybackClock.SPEEDS;
+    int i = 0;
+    for (int k = 0; k < speeds.length; k++) {
+      if (speeds[k] <= clock.speed()) {
+        i = k;
+      }
+    }
+    setSpeed(speeds[Math.max(0, Math.min(speeds.length - 1, i + direction))]);
+  }
+
+  public boolean follow() {
+    return follow;
+  }
+
+  public void setFollow(boolean f) {
+    follow = f;
+    fire();
+  }
+
+  public boolean loop() {
+    return loop;
+  }
+
+  /** Start the episode again when it reaches the experiment's length. */
+  public void setLoop(boolean l) {
+    loop = l;
+    fire();
+  }
+
+  public Camera camera() {
+    return camera;
+  }
+
+  public DrawOptions draw() {
+    return draw;
+  }
+
+  /** Tells the panels that a drawing option changed (the help key). */
+  public void drawingChanged() {
+    fire();
+  }
+
+  public void resetCamera() {
+    camera.set(scene.camera());
+    fire();
+  }
+
+  public void setFps(double f) {
+    fps = f;
+  }
+
+  // ---- Live settings ----
+
+  public FluidParams fluid() {
+    return fluid;
+  }
+
+  public void setFluid(FluidParams f) {
+    fluid = f;
+    sim.setFluid(f);
+    fire();
+  }
+
+  public WorldSettings world() {
+    return world;
+  }
+
+  public void setWorld(WorldSettings w) {
+    world = w;
+    sim.setWorldSettings(w);
+    fire();
+  }
+
+  /** The episode settings new scenes start with: the live fluid and stepping, no legacy switches. */
+  public EpisodeSettings settings() {
+    return new EpisodeSettings(fluid, world, java.util.Set.of());
+  }
+
+  // ---- Hands ----
+
+  public Vec2 toWorld(double sx, double sy) {
+    return new Vec2((float) camera.worldX(sx), (float) camera.worldY(sy));
+  }
+
+  public boolean grab(Vec2 p) {
+    boolean grabbed = sim.interaction().grab(p);
+    if (grabbed) {
+      sim.touched();
+    }
+    return grabbed;
+  }
+
+  public void drag(Vec2 p) {
+    sim.interaction().drag(p);
+  }
+
+  public void release() {
+    sim.interaction().release();
+  }
+
+  public void toggleStatic(Vec2 p) {
+    if (sim.interaction().toggleStatic(p) != null) {
+      sim.touched();
+    }
+  }
+
+  public void launchBomb() {
+    sim.interaction().launchRandomBomb(random, (float) camera.centerX());
+  }
+
+  public void fireBomb(Vec2 from, Vec2 to) {
+    sim.interaction().bomb(from, new Vec2(30 * (from.x - to.x), 30 * (from.y - to.y)));
+  }
+
+  // ---- Recording ----
+
+  public boolean recording() {
+    return recorder != null;
+  }
+
+  /** Starts recording PNG frames and a GIF into {@code folder} (created if missing) and resumes playback. */
+  public boolean startRecording(Path folder) {
+    stopRecording();
+    try {
+      String name = scene.name().replaceAll("\\s+\\(.*\\)$", "").strip();
+      recorder = new Recorder(folder, name.isEmpty() ? "frames" : name, 2, 3);
+    } catch (IOException | RuntimeException e) {
+      error(folder + ": cannot record there (" + SceneLoader.message(e) + ")");
+      return false;
+    }
+    paused = false;
+    clock.clear();
+    fire();
+    return true;
+  }
+
+  /** Stops recording and finishes the files; returns a one-line summary or null if none was running. */
+  public String stopRecording() {
+    if (recorder == null) {
+      return null;
+    }
+    Recorder r = recorder;
+    recorder = null;
+    String summary;
+    try {
+      int n = r.stop();
+      summary = "recorded " + n + " frames and " + r.gifFile().getFileName() + " in " + r.folder();
+    } catch (IOException | RuntimeException e) {
+      summary = null;
+      error("recording failed: " + SceneLoader.message(e));
+    }
+    status = summary;
+    fire();
+    return summary;
+  }
+
+  // ---- Drawing and messages ----
+
+  /** The current frame as an image of the camera's size, with or without the window's state marks. */
+  public BufferedImage frame(boolean marks) {
+    return renderer.image(sim, camera, draw, overlay(marks));
+  }
+
+  public Overlay overlay(boolean marks) {
+    String title = scene.name() + (sim.scene().parts().isEmpty() ? ""
+        : "   [" + sim.scene().parts().get(0).paramsSource() + "]");
+    return new Overlay(title, marks && paused, marks && recording(), clock.speed(), fps, status);
+  }
+
+  public FrameRenderer renderer() {
+    return renderer;
+  }
+
+  public void setStatus(String s) {
+    status = s;
+  }
+
+  public String status() {
+    return status;
+  }
+
+  /** Shows a one-line error in a dialog (if there is a window) and remembers it. */
+  public void error(String message) {
+    lastError = message;
+    if (dialogParent != null) {
+      JOptionPane.showMessageDialog(dialogParent, message, "swim2d", JOptionPane.ERROR_MESSAGE);
+    }
+  }
+
+  public String lastError() {
+    return lastError;
+  }
+}

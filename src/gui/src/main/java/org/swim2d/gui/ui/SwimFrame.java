@@ -1,0 +1,99 @@
+package org.swim2d.gui.ui;
+
+import java.awt.BorderLayout;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import javax.swing.JFrame;
+import javax.swing.JScrollPane;
+import javax.swing.ScrollPaneConstants;
+import javax.swing.Timer;
+import javax.swing.WindowConstants;
+
+/**
+ * The window "Swimmer App": the world view in the centre, the scrollable side panel on the right, and the frame
+ * loop, a Swing timer at about 60 frames per second that advances the simulation by the real time elapsed times
+ * the playback speed and repaints. Closing it stops a running optimization (which writes its run folder) and
+ * finishes a recording first.
+ */
+public final class SwimFrame extends JFrame {
+  private final SwimApp app;
+  private final WorldView view;
+  private final OptimizePanel optimize;
+  private final Timer timer;
+  private long lastNanos;
+  private double fps;
+
+  public SwimFrame(SwimApp app) {
+    super("Swimmer App");
+    this.app = app;
+    this.view = new WorldView(app);
+    this.optimize = new OptimizePanel(app);
+    ControlsPanel controls = new ControlsPanel(app, optimize);
+    JScrollPane side = new JScrollPane(controls, ScrollPaneConstants.VERTICAL_SCROLLBAR_AS_NEEDED,
+        ScrollPaneConstants.HORIZONTAL_SCROLLBAR_NEVER);
+    side.getVerticalScrollBar().setUnitIncrement(16);
+    setLayout(new BorderLayout());
+    add(view, BorderLayout.CENTER);
+    add(side, BorderLayout.EAST);
+    app.setDialogParent(this);
+    app.addListener(view::repaint);
+    setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
+    addWindowListener(new WindowAdapter() {
+      @Override
+      public void windowClosing(WindowEvent e) {
+        shutdown();
+      }
+    });
+    timer = new Timer(15, e -> frame());
+    timer.setCoalesce(true);
+    pack();
+    setLocationByPlatform(true);
+  }
+
+  /** Starts the frame loop. */
+  public void start() {
+    lastNanos = System.nanoTime();
+    timer.start();
+    view.requestFocusInWindow();
+  }
+
+  private void frame() {
+    long now = System.nanoTime();
+    double dt = (now - lastNanos) / 1e9;
+    lastNanos = now;
+    if (dt > 0) {
+      fps = 0.9 * fps + 0.1 / dt;
+    }
+    app.setFps(fps);
+    app.tick(dt);
+    view.repaint();
+  }
+
+  public SwimApp app() {
+    return app;
+  }
+
+  public WorldView view() {
+    return view;
+  }
+
+  public OptimizePanel optimizePanel() {
+    return optimize;
+  }
+
+  /** Stops the loop, a recording and an optimization (waiting until its run folder is written). */
+  public void shutdown() {
+    timer.stop();
+    app.stopRecording();
+    var job = optimize.job();
+    if (job != null && job.running()) {
+      job.stop();
+      try {
+        job.join(120_000);
+      } catch (InterruptedException ex) {
+        Thread.currentThread().interrupt();
+      }
+    }
+    dispose();
+  }
+}

@@ -1,0 +1,153 @@
+package org.swim2d.gui.ui;
+
+import java.awt.BasicStroke;
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.awt.geom.Line2D;
+import javax.swing.AbstractAction;
+import javax.swing.JComponent;
+import javax.swing.KeyStroke;
+import javax.swing.SwingUtilities;
+import org.jbox2d.common.Vec2;
+import org.swim2d.gui.view.Palette;
+
+/**
+ * The world panel: paints the current frame and turns the mouse and keys into the testbed's gestures (facts
+ * section 10): left-drag grabs, shift-left-drag aims and fires a bomb, ctrl-click toggles static, right- or
+ * middle-drag pans, the wheel zooms about the cursor; keys as in {@link org.swim2d.gui.view.Keys}.
+ */
+public final class WorldView extends JComponent {
+  private final SwimApp app;
+  private int lastX;
+  private int lastY;
+  private Vec2 aimFrom;
+  private Vec2 aimTo;
+  private boolean panning;
+
+  public WorldView(SwimApp app) {
+    this.app = app;
+    setPreferredSize(new Dimension(760, 700));
+    setFocusable(true);
+    setOpaque(true);
+    setToolTipText(null);
+    MouseAdapter mouse = new MouseAdapter() {
+      @Override
+      public void mousePressed(MouseEvent e) {
+        requestFocusInWindow();
+        lastX = e.getX();
+        lastY = e.getY();
+        Vec2 p = app.toWorld(e.getX(), e.getY());
+        if (SwingUtilities.isLeftMouseButton(e)) {
+          if ((e.getModifiersEx() & InputEvent.CTRL_DOWN_MASK) != 0) {
+            app.toggleStatic(p);
+          } else if ((e.getModifiersEx() & InputEvent.SHIFT_DOWN_MASK) != 0) {
+            aimFrom = p;
+            aimTo = p;
+          } else {
+            app.grab(p);
+          }
+        } else {
+          panning = true;
+        }
+        repaint();
+      }
+
+      @Override
+      public void mouseDragged(MouseEvent e) {
+        Vec2 p = app.toWorld(e.getX(), e.getY());
+        if (panning) {
+          app.camera().pan(e.getX() - lastX, e.getY() - lastY);
+          if (app.follow()) {
+            app.setFollow(false);
+          }
+        } else if (aimFrom != null) {
+          aimTo = p;
+        } else {
+          app.drag(p);
+        }
+        lastX = e.getX();
+        lastY = e.getY();
+        repaint();
+      }
+
+      @Override
+      public void mouseReleased(MouseEvent e) {
+        if (aimFrom != null) {
+          app.fireBomb(aimFrom, app.toWorld(e.getX(), e.getY()));
+          aimFrom = null;
+          aimTo = null;
+        }
+        panning = false;
+        app.release();
+        repaint();
+      }
+
+      @Override
+      public void mouseWheelMoved(MouseWheelEvent e) {
+        double notches = e.getPreciseWheelRotation();
+        app.camera().zoomAt(e.getX(), e.getY(), Math.pow(notches < 0 ? 1.05 : 0.95, Math.abs(notches)));
+        repaint();
+      }
+    };
+    addMouseListener(mouse);
+    addMouseMotionListener(mouse);
+    addMouseWheelListener(mouse);
+    bindKeys();
+  }
+
+  private void bindKeys() {
+    key("P", app::togglePause);
+    key("S", app::stepOnce);
+    key("R", app::reset);
+    key("OPEN_BRACKET", () -> app.next(-1));
+    key("CLOSE_BRACKET", () -> app.next(1));
+    key("COMMA", () -> app.changeSpeed(-1));
+    key("PERIOD", () -> app.changeSpeed(1));
+    key("F", () -> app.setFollow(!app.follow()));
+    key("C", app::resetCamera);
+    key("SPACE", app::launchBomb);
+    key("H", this::toggleHelp);
+    key("F1", this::toggleHelp);
+  }
+
+  private void toggleHelp() {
+    app.draw().help = !app.draw().help;
+    app.drawingChanged();
+  }
+
+  private void key(String name, Runnable action) {
+    KeyStroke stroke = KeyStroke.getKeyStroke(name);
+    getInputMap(WHEN_FOCUSED).put(stroke, name);
+    getActionMap().put(name, new AbstractAction() {
+      @Override
+      public void actionPerformed(ActionEvent e) {
+        action.run();
+        repaint();
+      }
+    });
+  }
+
+  @Override
+  protected void paintComponent(Graphics g0) {
+    Graphics2D g = (Graphics2D) g0.create();
+    try {
+      app.camera().setViewport(getWidth(), getHeight());
+      app.renderer().draw(g, app.simulation(), app.camera(), app.draw(), app.overlay(true));
+      if (aimFrom != null && aimTo != null) {
+        g.setColor(Palette.BOMB);
+        g.setStroke(new BasicStroke(1.5f));
+        var cam = app.camera();
+        g.draw(new Line2D.Double(cam.screenX(aimFrom.x), cam.screenY(aimFrom.y), cam.screenX(aimTo.x),
+            cam.screenY(aimTo.y)));
+      }
+    } finally {
+      g.dispose();
+    }
+  }
+}

@@ -1,0 +1,158 @@
+package org.swim2d.gui.view;
+
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics2D;
+import java.awt.geom.RoundRectangle2D;
+import java.util.ArrayList;
+import java.util.List;
+import org.swim2d.control.Episode;
+import org.swim2d.gui.sim.HudState;
+import org.swim2d.gui.sim.Simulation;
+import org.swim2d.gui.sim.SwimmerStats;
+import org.swim2d.optimize.cost.EpisodeResult;
+
+/**
+ * The text over the world: the heads-up display (time, x, speed, mean speed, energy, cost so far and its terms),
+ * the pause banner, the stats text (frame rate, counts, and the original's per-character statistics, facts
+ * section 11), the recording mark and the help overlay.
+ */
+public final class HudRenderer {
+  private static final Font MONO = new Font(Font.MONOSPACED, Font.PLAIN, 12);
+  private static final Font BOLD = new Font(Font.SANS_SERIF, Font.BOLD, 13);
+  private static final Font BANNER = new Font(Font.SANS_SERIF, Font.BOLD, 22);
+
+  /** One text line and its colour. */
+  private record Line(String text, Color color) {}
+
+  public void draw(Graphics2D g, Simulation sim, Camera cam, DrawOptions opt, Overlay ov) {
+    if (opt.hud) {
+      drawHud(g, sim, ov);
+    }
+    if (opt.stats) {
+      drawStats(g, sim, cam, ov);
+    }
+    if (ov.paused()) {
+      banner(g, cam, "PAUSED", Palette.WARN);
+    }
+    if (ov.recording()) {
+      g.setFont(BOLD);
+      g.setColor(new Color(255, 70, 70));
+      g.fillOval(cam.width() - 78, 14, 12, 12);
+      g.drawString("REC", cam.width() - 60, 25);
+    }
+    if (opt.help) {
+      drawHelp(g, cam);
+    }
+  }
+
+  private void drawHud(Graphics2D g, Simulation sim, Overlay ov) {
+    HudState h = sim.hud();
+    List<Line> lines = new ArrayList<>();
+    lines.add(new Line(String.format("t = %6.2f s  / %.0f s    %sx", h.time(), h.episodeSeconds(), speed(ov.speed())),
+        Palette.TEXT));
+    for (SwimmerStats s : h.swimmers()) {
+      lines.add(new Line(String.format("%-14s x %7.3f m  v %6.3f m/s", clip(s.name(), 14), s.x(), s.speed()),
+          s.color()));
+      lines.add(new Line(String.format("%-14s mean v %6.3f m/s  energy %9.2f", "", s.meanSpeed(), s.energy()),
+          Palette.TEXT_DIM));
+    }
+    if (h.terms() != null) {
+      lines.add(new Line(String.format("cost so far %12.6g  (%s)", h.cost(), h.experiment()), Palette.TEXT));
+      lines.add(new Line(String.format("  speed %.4g  disp %.4g  energy %.4g  orient %.4g", h.terms().speed(),
+          h.terms().displacement(), h.terms().energy(), h.terms().orientation()), Palette.TEXT_DIM));
+    }
+    EpisodeResult end = h.atEnd();
+    if (end != null) {
+      String tail = h.pristine() ? "= swim-optimize evaluate" : "fluid/settings/hands changed it";
+      lines.add(new Line(String.format("cost at %.4g s: %.9g  (%s)", end.seconds(), end.cost(), tail),
+          h.pristine() ? Palette.GOOD : Palette.WARN));
+    }
+    if (h.blownUp()) {
+      lines.add(new Line("simulation blew up: stopped (penalty cost)", Palette.WARN));
+    }
+    if (ov.status() != null) {
+      lines.add(new Line(ov.status(), Palette.PHASE));
+    }
+    panel(g, 10, 10, ov.title(), lines);
+  }
+
+  private static String speed(double s) {
+    return s == Math.rint(s) ? Long.toString((long) s) : Double.toString(s);
+  }
+
+  private static String clip(String s, int n) {
+    return s.length() <= n ? s : s.substring(0, n - 1) + "~";
+  }
+
+  private void drawStats(Graphics2D g, Simulation sim, Camera cam, Overlay ov) {
+    var w = sim.world().world();
+    Episode e = sim.episode();
+    List<Line> lines = new ArrayList<>();
+    lines.add(new Line(String.format("%.1f fps   %d Hz", ov.fps(), Math.round(1 / e.dt())), Palette.TEXT));
+    lines.add(new Line(String.format("bodies %d  contacts %d  joints %d  proxies %d", w.getBodyCount(),
+        w.getContactCount(), w.getJointCount(), w.getProxyCount()), Palette.TEXT));
+    HudState h = sim.hud();
+    for (SwimmerStats s : h.swimmers()) {
+      lines.add(new Line(s.name(), s.color()));
+      lines.add(new Line(String.format("  Sim Time:                    %.1f", h.time()), Palette.TEXT_DIM));
+      lines.add(new Line(String.format("  Avg speed:                   %.3f", s.meanSpeed()), Palette.TEXT_DIM));
+      lines.add(new Line(String.format("  Total torques:               %.1f", s.energy()), Palette.TEXT_DIM));
+      lines.add(new Line(String.format("  Total Root Angle Deviation:  %.3f", s.maxAngleDeviation()),
+          Palette.TEXT_DIM));
+    }
+    int width = panelWidth(g, "Stats", lines);
+    panel(g, cam.width() - width - 10, 40, "Stats", lines);
+  }
+
+  private void drawHelp(Graphics2D g, Camera cam) {
+    List<Line> lines = new ArrayList<>();
+    for (Keys.Binding b : Keys.ALL) {
+      lines.add(new Line(String.format("%-22s %s", b.keys(), b.action()), Palette.TEXT));
+    }
+    int width = panelWidth(g, "Keys and mouse", lines);
+    int height = 30 + 16 * lines.size();
+    panel(g, (cam.width() - width) / 2, Math.max(10, (cam.height() - height) / 2), "Keys and mouse", lines);
+  }
+
+  private static void banner(Graphics2D g, Camera cam, String text, Color color) {
+    g.setFont(BANNER);
+    FontMetrics fm = g.getFontMetrics();
+    int w = fm.stringWidth(text) + 28;
+    int x = (cam.width() - w) / 2;
+    g.setColor(Palette.PANEL);
+    g.fill(new RoundRectangle2D.Double(x, 12, w, 36, 12, 12));
+    g.setColor(color);
+    g.drawString(text, x + 14, 38);
+  }
+
+  private static int panelWidth(Graphics2D g, String title, List<Line> lines) {
+    g.setFont(MONO);
+    FontMetrics fm = g.getFontMetrics();
+    int w = 0;
+    for (Line l : lines) {
+      w = Math.max(w, fm.stringWidth(l.text()));
+    }
+    g.setFont(BOLD);
+    w = Math.max(w, g.getFontMetrics().stringWidth(title));
+    return w + 20;
+  }
+
+  private static void panel(Graphics2D g, int x, int y, String title, List<Line> lines) {
+    int w = panelWidth(g, title, lines);
+    int h = 30 + 16 * lines.size();
+    g.setColor(Palette.PANEL);
+    g.fill(new RoundRectangle2D.Double(x, y, w, h, 10, 10));
+    g.setFont(BOLD);
+    g.setColor(Palette.TEXT);
+    g.drawString(title, x + 10, y + 19);
+    g.setFont(MONO);
+    int ty = y + 36;
+    for (Line l : lines) {
+      g.setColor(l.color());
+      g.drawString(l.text(), x + 10, ty);
+      ty += 16;
+    }
+  }
+}

@@ -1,0 +1,17 @@
+package org.swim2d.gui.view;
+
+/**
+ * What the window adds to a frame besides the world: title, state banners and the frame rate.
+ *
+ * @param title the scene's name
+ * @param paused draw the pause banner
+ * @param recording draw the recording mark
+ * @param speed playback speed, times real time
+ * @param fps frames per second drawn (0 when unknown, e.g. offline rendering)
+ * @param status one line about a running optimization, or null
+ */
+public record Overlay(String title, boolean paused, boolean recording, double speed, double fps, String status) {
+  public static Overlay offline(String title) {
+    return new Overlay(title, false, false, 1, 0, null);
+  }
+}
