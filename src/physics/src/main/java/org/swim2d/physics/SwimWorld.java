@@ -7,6 +7,7 @@ import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
 import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
+import org.jbox2d.pooling.normal.DefaultWorldPool;
 
 /**
  * A JBox2D world with the fluid and a fixed-step clock, stepped in the original's order (original-facts
@@ -36,7 +37,12 @@ public final class SwimWorld {
 
   public SwimWorld(WorldSettings settings, FluidParams fluid) {
     this.settings = Objects.requireNonNull(settings, "settings");
-    this.world = new World(new Vec2(0, (float) settings.gravityY()));
+    // The stock DynamicTree would re-insert, query and sort every fixture every step only to have the contact
+    // filter discard each pair; nothing here collides, so the quiet broad phase skips that (same simulation).
+    QuietBroadPhase broadPhase = new QuietBroadPhase();
+    this.world = new World(new Vec2(0, (float) settings.gravityY()),
+        new DefaultWorldPool(World.WORLD_POOL_SIZE, World.WORLD_POOL_CONTAINER_SIZE), broadPhase);
+    broadPhase.attach(world);
     this.fluid = new FluidController(Objects.requireNonNull(fluid, "fluid"));
     setSettings(settings);
   }
