@@ -88,7 +88,8 @@ public final class SceneRegistry {
           ? file.getParent().getFileName().toString().replaceFirst("-\\d.*$", "")
           : file.getFileName().toString().replaceFirst("\\.csv$", "");
       character = guessCharacter(stem).orElse(fallbackCharacter);
-      if (experiment == null && stem.startsWith(character + "_")) {
+      if (experiment == null && stem.startsWith(character + "_")
+          && hasExperiment(character, stem.substring(character.length() + 1))) {
         experiment = stem.substring(character.length() + 1);
       }
     }
@@ -97,6 +98,15 @@ public final class SceneRegistry {
     }
     String name = isRunFile(file) ? file.getParent().getFileName().toString() : file.getFileName().toString();
     return Scene.of(name, OPENED, List.of(new ScenePart(character, experiment, file, null)), CameraHint.DEFAULT);
+  }
+
+  /** Whether the name after {@code <character>_} in a file name is one of its experiments (not, say, "best"). */
+  private boolean hasExperiment(String character, String experiment) {
+    try {
+      return paths.library().load(character).findExperiment(experiment).isPresent();
+    } catch (RuntimeException e) {
+      return false; // a bad character file is reported when the scene is loaded
+    }
   }
 
   private static boolean isRunFile(Path file) {

@@ -16,7 +16,9 @@ final class ChartView extends JComponent {
   private XYChart chart;
 
   ChartView() {
-    setPreferredSize(new Dimension(340, 210));
+    setPreferredSize(new Dimension(330, 210));
+    setMinimumSize(new Dimension(200, 210));
+    setMaximumSize(new Dimension(Integer.MAX_VALUE, 210));
     setToolTipText("Best cost so far against evaluations, one line per restart (log axis when all costs are > 0)");
     show(List.of(), "no optimization yet");
   }

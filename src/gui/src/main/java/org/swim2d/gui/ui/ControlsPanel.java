@@ -50,6 +50,7 @@ public final class ControlsPanel extends JPanel {
   private final JSpinner positionIterations = new JSpinner(new SpinnerNumberModel(3, 0, 100, 1));
   private final JCheckBox warm = new JCheckBox("Warm starting");
   private final JCheckBox continuous = new JCheckBox("Continuous collision");
+  private final java.util.Map<JCheckBox, Supplier<Boolean>> drawBoxes = new java.util.LinkedHashMap<>();
   private boolean syncing;
 
   public ControlsPanel(SwimApp app, JPanel optimize) {
@@ -61,6 +62,9 @@ public final class ControlsPanel extends JPanel {
     add(drawingSection());
     add(optimize);
     add(Box.createVerticalGlue());
+    for (java.awt.Component c : getComponents()) {
+      ((javax.swing.JComponent) c).setAlignmentX(LEFT_ALIGNMENT);
+    }
     app.addListener(this::sync);
     sync();
   }
@@ -77,6 +81,8 @@ public final class ControlsPanel extends JPanel {
       }
     });
     scenes.setMaximumRowCount(24);
+    scenes.setPrototypeDisplayValue(Scene.of("humanCrawlRefTraj (start vector)", "", java.util.List.of(),
+        org.swim2d.gui.scene.CameraHint.DEFAULT));
     scenes.setFocusable(false);
     scenes.addActionListener(e -> {
       if (!syncing && scenes.getSelectedItem() instanceof Scene sc && !sc.equals(app.scene())) {
@@ -122,6 +128,7 @@ public final class ControlsPanel extends JPanel {
       c.onChange(v -> pushFluid());
     }
     lift.addActionListener(e -> pushFluid());
+    liftCoefficient.setEnabled(false);
     return s;
   }
 
@@ -223,9 +230,9 @@ public final class ControlsPanel extends JPanel {
     return s;
   }
 
-  private static void check(JPanel panel, String name, Supplier<Boolean> get, Consumer<Boolean> set,
-      String tooltip) {
+  private void check(JPanel panel, String name, Supplier<Boolean> get, Consumer<Boolean> set, String tooltip) {
     JCheckBox box = new JCheckBox(name, get.get());
+    drawBoxes.put(box, get);
     box.setToolTipText(tooltip);
     box.setFocusable(false);
     box.addActionListener(e -> set.accept(box.isSelected()));
@@ -286,6 +293,7 @@ public final class ControlsPanel extends JPanel {
       follow.setSelected(app.follow());
       loop.setSelected(app.loop());
       help.setSelected(app.draw().help);
+      drawBoxes.forEach((box, get) -> box.setSelected(get.get()));
       FluidParams f = app.fluid();
       density.setValue(f.density());
       drag.setValue(f.dragCoefficient());
@@ -293,6 +301,7 @@ public final class ControlsPanel extends JPanel {
       buoyancy.setValue(f.buoyancyScale());
       flow.setValue(f.flowVelocity());
       lift.setSelected(f.liftCoefficient() > 0);
+      liftCoefficient.setEnabled(lift.isSelected());
       if (f.liftCoefficient() > 0) {
         liftCoefficient.setValue(f.liftCoefficient());
       }
@@ -319,9 +328,11 @@ public final class ControlsPanel extends JPanel {
     return true;
   }
 
+  /** The side panel's width, px; rows share it instead of widening the panel. */
+  static final int WIDTH = 400;
+
   @Override
   public Dimension getPreferredSize() {
-    Dimension d = super.getPreferredSize();
-    return new Dimension(Math.max(d.width, 360), d.height);
+    return new Dimension(WIDTH, super.getPreferredSize().height);
   }
 }

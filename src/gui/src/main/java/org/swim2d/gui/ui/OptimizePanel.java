@@ -61,10 +61,16 @@ public final class OptimizePanel extends Section {
     experiments.setFocusable(false);
     add(row2("Experiment", experiments), "The experiment of the current character to optimize (cost weights, "
         + "goals, episode length, iterations)");
+    for (JSpinner sp : new JSpinner[] {seed, restarts, threads}) {
+      ((JSpinner.DefaultEditor) sp.getEditor()).getTextField().setColumns(sp == seed ? 5 : 2);
+    }
     seed.setToolTipText("Run seed (the command line's default is " + SearchSetup.DEFAULT_SEED + ")");
     restarts.setToolTipText("Independent restarts; the best one wins (like --restarts)");
     threads.setToolTipText("Worker threads for restarts; they do not change the result (like --threads)");
     row(new JLabel("Seed"), seed, new JLabel("Restarts"), restarts, new JLabel("Threads"), threads);
+    for (JSpinner sp : new JSpinner[] {seed, restarts, threads}) {
+      sp.setPreferredSize(new java.awt.Dimension(sp == seed ? 80 : 52, sp.getPreferredSize().height));
+    }
     optimize.setToolTipText("Run CMA-ES in the background with the command line's settings for this experiment");
     stop.setToolTipText("Stop: keep the best so far and write the run folder (runs/...) as the command line does");
     replay.setToolTipText("Show the best candidate found so far in the scene, again after each improvement");

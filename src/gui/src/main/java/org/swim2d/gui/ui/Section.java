@@ -3,20 +3,22 @@ package org.swim2d.gui.ui;
 import java.awt.Component;
 import java.awt.Dimension;
 import java.awt.FlowLayout;
-import java.awt.GridBagConstraints;
-import java.awt.GridBagLayout;
-import java.awt.Insets;
 import javax.swing.AbstractButton;
 import javax.swing.BorderFactory;
+import javax.swing.Box;
+import javax.swing.BoxLayout;
 import javax.swing.JComponent;
 import javax.swing.JPanel;
 
-/** A titled group of the side panel: rows stacked top to bottom, each as wide as the panel. */
+/**
+ * A titled group of the side panel: rows stacked top to bottom at their preferred heights, left-aligned, panels
+ * stretched to the panel's width (a box layout: unlike a grid bag, it never falls back to minimum sizes when a row
+ * is wider than the panel).
+ */
 class Section extends JPanel {
-  private int row;
-
   Section(String title) {
-    super(new GridBagLayout());
+    setLayout(new BoxLayout(this, BoxLayout.Y_AXIS));
+    setAlignmentX(LEFT_ALIGNMENT);
     setBorder(BorderFactory.createCompoundBorder(BorderFactory.createTitledBorder(title),
         BorderFactory.createEmptyBorder(2, 4, 4, 4)));
   }
@@ -29,13 +31,16 @@ class Section extends JPanel {
     if (c instanceof AbstractButton b) {
       b.setFocusable(false); // keys stay with the world view
     }
-    GridBagConstraints g = new GridBagConstraints();
-    g.gridx = 0;
-    g.gridy = row++;
-    g.weightx = 1;
-    g.fill = GridBagConstraints.HORIZONTAL;
-    g.insets = new Insets(1, 0, 1, 0);
-    add(c, g);
+    if (c instanceof JComponent j) {
+      j.setAlignmentX(LEFT_ALIGNMENT);
+      if (j instanceof JPanel && !(j instanceof Section)) {
+        j.setMaximumSize(new Dimension(Integer.MAX_VALUE, j.getPreferredSize().height));
+      }
+    }
+    if (getComponentCount() > 0) {
+      super.add(Box.createVerticalStrut(2));
+    }
+    super.add(c);
     return c;
   }
 

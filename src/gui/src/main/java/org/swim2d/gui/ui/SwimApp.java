@@ -425,8 +425,8 @@ public final class SwimApp {
   }
 
   public Overlay overlay(boolean marks) {
-    String title = scene.name() + (sim.scene().parts().isEmpty() ? ""
-        : "   [" + sim.scene().parts().get(0).paramsSource() + "]");
+    String source = sim.scene().parts().isEmpty() ? scene.name() : sim.scene().parts().get(0).paramsSource();
+    String title = scene.name().startsWith(source) ? scene.name() : scene.name() + "   [" + source + "]";
     return new Overlay(title, marks && paused, marks && recording(), clock.speed(), fps, status);
   }
 

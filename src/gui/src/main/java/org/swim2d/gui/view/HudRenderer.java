@@ -53,9 +53,9 @@ public final class HudRenderer {
     lines.add(new Line(String.format("t = %6.2f s  / %.0f s    %sx", h.time(), h.episodeSeconds(), speed(ov.speed())),
         Palette.TEXT));
     for (SwimmerStats s : h.swimmers()) {
-      lines.add(new Line(String.format("%-14s x %7.3f m  v %6.3f m/s", clip(s.name(), 14), s.x(), s.speed()),
+      lines.add(new Line(String.format("%-18s x %7.3f m  v %6.3f m/s", clip(s.name(), 18), s.x(), s.speed()),
           s.color()));
-      lines.add(new Line(String.format("%-14s mean v %6.3f m/s  energy %9.2f", "", s.meanSpeed(), s.energy()),
+      lines.add(new Line(String.format("%-18s mean v %6.3f m/s  energy %9.2f", "", s.meanSpeed(), s.energy()),
           Palette.TEXT_DIM));
     }
     if (h.terms() != null) {
@@ -103,7 +103,7 @@ public final class HudRenderer {
           Palette.TEXT_DIM));
     }
     int width = panelWidth(g, "Stats", lines);
-    panel(g, cam.width() - width - 10, 40, "Stats", lines);
+    panel(g, cam.width() - width - 10, 60, "Stats", lines);
   }
 
   private void drawHelp(Graphics2D g, Camera cam) {
@@ -116,11 +116,12 @@ public final class HudRenderer {
     panel(g, (cam.width() - width) / 2, Math.max(10, (cam.height() - height) / 2), "Keys and mouse", lines);
   }
 
+  /** A banner in the top-right corner (the HUD has the top-left). */
   private static void banner(Graphics2D g, Camera cam, String text, Color color) {
     g.setFont(BANNER);
     FontMetrics fm = g.getFontMetrics();
     int w = fm.stringWidth(text) + 28;
-    int x = (cam.width() - w) / 2;
+    int x = cam.width() - w - 12;
     g.setColor(Palette.PANEL);
     g.fill(new RoundRectangle2D.Double(x, 12, w, 36, 12, 12));
     g.setColor(color);

@@ -130,12 +130,15 @@ public final class WorldRenderer {
     double y1 = cam.worldY(0);
     g.setStroke(new BasicStroke(1f));
     g.setFont(LABEL);
+    int labelEvery = step * cam.scale() >= 90 ? 1 : 2;
     for (double x = x0; x <= x1; x += step) {
       double sx = cam.screenX(x);
       g.setColor(Palette.GRID);
       g.draw(new Line2D.Double(sx, 0, sx, cam.height()));
-      g.setColor(Palette.GRID_LABEL);
-      g.drawString(format(x) + " m", (float) sx + 3, cam.height() - 6f);
+      if (Math.floorMod(Math.round(x / step), labelEvery) == 0) {
+        g.setColor(Palette.GRID_LABEL);
+        g.drawString(format(x) + " m", (float) sx + 3, cam.height() - 6f);
+      }
     }
     for (double y = y0; y <= y1; y += step) {
       double sy = cam.screenY(y);
