@@ -14,6 +14,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.PosixFilePermissions;
 
 /**
  * Writes a file all at once: the content goes to a temporary file in the same folder, is flushed to disk,
@@ -42,7 +43,7 @@ public final class AtomicFiles {
     Path temp = null;
     try {
       Files.createDirectories(dir);
-      temp = Files.createTempFile(dir, "." + absolute.getFileName() + ".", ".tmp");
+      temp = createTemp(dir, "." + absolute.getFileName() + ".");
       try (FileChannel channel = FileChannel.open(temp, StandardOpenOption.WRITE)) {
         OutputStream out = Channels.newOutputStream(channel);
         content.writeTo(out);
@@ -79,6 +80,18 @@ public final class AtomicFiles {
 
   public static void writeBytes(Path target, byte[] bytes) {
     write(target, out -> out.write(bytes));
+  }
+
+  /**
+   * A temporary file that will become the target: readable by all like any new file (rw-r--r-- less the umask),
+   * not the owner-only mode {@code createTempFile} gives by default.
+   */
+  private static Path createTemp(Path dir, String prefix) throws IOException {
+    if (dir.getFileSystem().supportedFileAttributeViews().contains("posix")) {
+      return Files.createTempFile(dir, prefix, ".tmp",
+          PosixFilePermissions.asFileAttribute(PosixFilePermissions.fromString("rw-r--r--")));
+    }
+    return Files.createTempFile(dir, prefix, ".tmp");
   }
 
   private static void move(Path from, Path to) throws IOException {

@@ -2,6 +2,7 @@ package org.swim2d.optimize.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -34,6 +35,19 @@ class AtomicFilesTest {
     }));
     assertEquals("old", Files.readString(file));
     assertEquals(List.of(file), list(dir));
+  }
+
+  @Test
+  void theFileIsReadableByOthersLikeAnyNewFile() throws IOException {
+    Path file = dir.resolve("shared.txt");
+    AtomicFiles.writeString(file, "x");
+    if (Files.getFileStore(file).supportsFileAttributeView("posix")) {
+      var perms = Files.getPosixFilePermissions(file);
+      assertTrue(perms.contains(java.nio.file.attribute.PosixFilePermission.OWNER_READ)
+          && perms.contains(java.nio.file.attribute.PosixFilePermission.OWNER_WRITE), perms.toString());
+      Path plain = Files.writeString(dir.resolve("plain.txt"), "x");
+      assertEquals(Files.getPosixFilePermissions(plain), perms, "same mode as Files.writeString under this umask");
+    }
   }
 
   private static List<Path> list(Path folder) throws IOException {
