@@ -57,15 +57,20 @@ import picocli.CommandLine.Spec;
           + "best so far (run.json: interrupted) and --resume DIR continues the run."
     },
     footer = {"", "Examples:",
-      "  swim-optimize tadpole                              the tadpole's default experiment (300 iterations)",
-      "  swim-optimize paddle speed1 speed2 speed3 --seed 7 three experiments in parallel",
-      "  swim-optimize paddle speed2 tadpole highIters      two characters in parallel",
+      "  swim-optimize tadpole",
+      "      the tadpole's default experiment (300 iterations), seed 1",
+      "  swim-optimize paddle speed1 speed2 speed3 --seed 7",
+      "      three experiments in parallel",
+      "  swim-optimize paddle speed2 tadpole highIters --out runs/both",
+      "      two characters in parallel, into runs/both/paddle_speed2 and runs/both/tadpole_highIters",
       "  swim-optimize tadpole highIters --restarts 4 --ipop --out runs/t4",
-      "  swim-optimize --resume runs/t4                     continue an interrupted run",
+      "  swim-optimize --resume runs/t4",
+      "      continue an interrupted run",
       "  swim-optimize evaluate tadpole params/tadpole.csv --json",
       "  swim-optimize list",
       "",
-      "Exit status: 0 ok, 1 internal error, 2 bad input (nothing written), 130 interrupted."})
+      "Exit status: 0 ok, 1 internal error, 2 bad input (nothing written), 130 interrupted.",
+      "File formats: docs/formats.md; the optimizer: docs/optimizer.md."})
 public final class SwimOptimize implements Callable<Integer> {
   /** Seed when none is given: fixed, so two identical command lines give identical results. */
   public static final long DEFAULT_SEED = 1;

@@ -30,6 +30,6 @@ final class Values {
       }
       return s;
     }
-    return String.format(Locale.ROOT, "%.5e", v);
+    return String.format(Locale.ROOT, "%.5e", v).replaceFirst("\\.?0+e", "e");
   }
 }

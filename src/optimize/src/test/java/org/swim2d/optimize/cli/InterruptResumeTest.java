@@ -39,7 +39,7 @@ class InterruptResumeTest {
     }
     assertTrue(p.isAlive(), "the run should still be going after its first restart: " + output(p));
     interrupt(p);
-    if (!p.waitFor(10, TimeUnit.SECONDS)) {
+    if (!p.waitFor(5, TimeUnit.SECONDS)) {
       p.destroy(); // SIGINT is ignored when the JVM inherits it ignored (a background job); SIGTERM runs the same hook
     }
     assertTrue(p.waitFor(60, TimeUnit.SECONDS), "exits after Ctrl-C");
