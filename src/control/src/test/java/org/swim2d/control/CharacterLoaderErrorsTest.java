@@ -154,4 +154,19 @@ class CharacterLoaderErrorsTest {
             + " term1.period, term1.phase]",
         load(character(bodies, joints, controllers, GOOD_EXPERIMENTS)));
   }
+
+  @ParameterizedTest
+  @CsvSource(
+      delimiter = '|',
+      value = {
+        "\"settle\": 1|bad.json: experiments[0].settle: must be shorter than the episode (1.0 s), was 1.0",
+        "\"fluidVariants\": [{\"density\": 0}]|bad.json: experiments[0].fluidVariants[0].density: must be > 0, was 0.0",
+        "\"fluidVariants\": [{\"viscosity\": 2}]|bad.json: experiments[0].fluidVariants[0].viscosity: unknown field (allowed: density, drag)",
+        "\"fluidVariants\": {}|bad.json: experiments[0].fluidVariants: must be an array",
+        "\"weights\": {\"depth\": -1}|bad.json: experiments[0].weights.depth: must be >= 0, was -1.0"
+      })
+  void badExperimentExtensions(String field, String message) throws IOException {
+    String experiments = GOOD_EXPERIMENTS.replace("\"seconds\": 1", "\"seconds\": 1, " + field);
+    assertEquals(message, load(character(GOOD_BODIES, GOOD_JOINTS, GOOD_CONTROLLERS, experiments)));
+  }
 }

@@ -50,8 +50,9 @@ public final class CharacterLoader {
   private static final Set<String> EXPERIMENT =
       Set.of("name", "description", "seconds", "goalSpeed", "goalDisplacement", "weights",
           "orientationThreshold", "iterations", "stopCost", "printEvery", "population", "sigma",
-          "initialValue", "legacy");
-  private static final Set<String> WEIGHTS = Set.of("speed", "displacement", "energy", "orientation");
+          "initialValue", "depthThreshold", "settle", "fluidVariants", "legacy");
+  private static final Set<String> WEIGHTS = Set.of("speed", "displacement", "energy", "orientation", "depth");
+  private static final Set<String> FLUID_VARIANT = Set.of("density", "drag");
 
   private final Set<Legacy> legacy;
 
@@ -419,24 +420,39 @@ public final class CharacterLoader {
   }
 
   private static ExperimentSpec experiment(JsonNodes e) {
-    double w1 = 10, w2 = 0, w3 = 1, w4 = 1; // the original fitness function's defaults (facts section 6)
+    double w1 = 10, w2 = 0, w3 = 1, w4 = 1, w5 = 0; // the original fitness function's defaults (facts section 6)
     if (e.has("weights")) {
       JsonNodes w = e.get("weights").requireObject(WEIGHTS);
       w1 = w.nonNegative("speed", 0);
       w2 = w.nonNegative("displacement", 0);
       w3 = w.nonNegative("energy", 0);
       w4 = w.nonNegative("orientation", 0);
+      w5 = w.nonNegative("depth", 0);
+    }
+    List<ExperimentSpec.FluidVariant> variants = new ArrayList<>();
+    if (e.has("fluidVariants")) {
+      for (JsonNodes v : e.get("fluidVariants").elements()) {
+        v.requireObject(FLUID_VARIANT);
+        double density = v.has("density") ? v.positive("density") : 1;
+        variants.add(new ExperimentSpec.FluidVariant(density, v.nonNegative("drag", 1)));
+      }
     }
     int iterations = e.integer("iterations", 100, 1);
     int population = e.integer("population", 0, 0);
     if (population == 1) {
       throw e.get("population").error("must be 0 (default) or >= 2, was 1");
     }
-    return new ExperimentSpec(e.text("name"), e.text("description", ""), e.has("seconds") ? e.positive("seconds") : 5,
+    double seconds = e.has("seconds") ? e.positive("seconds") : 5;
+    if (e.has("settle") && e.nonNegative("settle", 0) >= seconds) {
+      throw e.get("settle").error("must be shorter than the episode (" + seconds + " s), was "
+          + e.nonNegative("settle", 0));
+    }
+    return new ExperimentSpec(e.text("name"), e.text("description", ""), seconds,
         e.number("goalSpeed", 0.2), e.number("goalDisplacement", 0), w1, w2, w3, w4,
         e.nonNegative("orientationThreshold", 0.1 * Math.PI), iterations, e.number("stopCost", 0),
         e.integer("printEvery", 10, 1), population, e.has("sigma") ? e.positive("sigma") : 0.2,
-        e.number("initialValue", 0.05));
+        e.number("initialValue", 0.05), w5, e.nonNegative("depthThreshold", 0), e.nonNegative("settle", 0),
+        variants);
   }
 
   /** Cross-checks: unique names, joints between known bodies, one controller per known joint. */

@@ -1,7 +1,10 @@
 package org.swim2d.control.spec;
 
+import java.util.List;
+
 /**
- * A named optimization setting of a character (facts section 7): the cost of paper eq. 9 and the CMA-ES budget.
+ * A named optimization setting of a character (facts section 7): the cost of paper eq. 9 and the CMA-ES budget,
+ * plus the optional depth term, settling time and fluid variants that go beyond the paper.
  *
  * @param name e.g. {@code speed1}; {@code default} is the one run when none is named
  * @param seconds episode length, s
@@ -18,6 +21,12 @@ package org.swim2d.control.spec;
  * @param population lambda, or 0 for the default 4 + floor(3 ln n)
  * @param sigma initial step size
  * @param initialValue every coordinate of the start vector
+ * @param depthWeight w5 of the depth term (beyond eq. 9): per counted step, {@code w5 max(0, depth - threshold)}
+ *     with depth = surface height - root y, m; 0 = off
+ * @param depthThreshold depth below the surface that costs nothing, m
+ * @param settleSeconds the per-step terms count only steps that end after this time, s (0 = from the first step)
+ * @param fluidVariants if not empty, the cost is the mean over these fluids (each a scaling of the episode's
+ *     fluid), for controllers that must be robust; the statistics stay those of the episode's own fluid
  */
 public record ExperimentSpec(
     String name,
@@ -35,8 +44,46 @@ public record ExperimentSpec(
     int printEvery,
     int population,
     double sigma,
-    double initialValue) {
+    double initialValue,
+    double depthWeight,
+    double depthThreshold,
+    double settleSeconds,
+    List<FluidVariant> fluidVariants) {
   public static final String DEFAULT = "default";
+
+  public ExperimentSpec {
+    fluidVariants = List.copyOf(fluidVariants);
+  }
+
+  /**
+   * One fluid of a robust experiment: the episode's fluid with its density and drag coefficient multiplied.
+   *
+   * @param densityScale factor on the fluid density rho, > 0
+   * @param dragScale factor on the drag coefficient C_d, >= 0
+   */
+  public record FluidVariant(double densityScale, double dragScale) {
+    public static final FluidVariant NOMINAL = new FluidVariant(1, 1);
+
+    public FluidVariant {
+      if (!(Double.isFinite(densityScale) && densityScale > 0)) {
+        throw new IllegalArgumentException("density scale must be finite and > 0, was " + densityScale);
+      }
+      if (!(Double.isFinite(dragScale) && dragScale >= 0)) {
+        throw new IllegalArgumentException("drag scale must be finite and >= 0, was " + dragScale);
+      }
+    }
+
+    public boolean isNominal() {
+      return densityScale == 1 && dragScale == 1;
+    }
+  }
+
+  /** The same experiment scored in one fluid only (what each variant of a robust experiment runs). */
+  public ExperimentSpec withoutFluidVariants() {
+    return new ExperimentSpec(name, description, seconds, goalSpeed, goalDisplacement, speedWeight,
+        displacementWeight, energyWeight, orientationWeight, orientationThreshold, iterations, stopCost, printEvery,
+        population, sigma, initialValue, depthWeight, depthThreshold, settleSeconds, List.of());
+  }
 
   public boolean isDefault() {
     return DEFAULT.equals(name);

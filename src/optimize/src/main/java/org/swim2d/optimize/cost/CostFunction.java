@@ -19,7 +19,16 @@ import org.swim2d.control.spec.ExperimentSpec;
  *       (correction 7; legacy {@code orientation-wrap}: the sign-keeping remainder, d in [0, 2 pi));
  * </ul>
  *
- * and once at the end, displacement: {@code w2 |x_goal - (x - x_0)|}. One instance observes one episode.
+ * and once at the end, displacement: {@code w2 |x_goal - (x - x_0)|}. Beyond the paper, an experiment may add
+ *
+ * <ul>
+ *   <li>depth: {@code w5 max(0, depth - threshold)} per step, depth = surface height - root y (keeps a swimmer at
+ *       the surface);
+ *   <li>a settling time: the per-step terms count only steps that end after it (the displacement still counts
+ *       from the start).
+ * </ul>
+ *
+ * One instance observes one episode.
  */
 public final class CostFunction implements StepObserver {
   private final ExperimentSpec experiment;
@@ -29,6 +38,7 @@ public final class CostFunction implements StepObserver {
   private double speed;
   private double energy;
   private double orientation;
+  private double depth;
 
   public CostFunction(ExperimentSpec experiment) {
     this.experiment = experiment;
@@ -41,8 +51,15 @@ public final class CostFunction implements StepObserver {
       legacyOrientation = e.settings().legacy(Legacy.ORIENTATION_WRAP);
       started = true;
     }
+    if (e.time() <= experiment.settleSeconds() + 1e-9) {
+      return;
+    }
     Swimmer s = e.swimmer();
     Body root = s.root();
+    if (experiment.depthWeight() != 0) {
+      double below = e.world().fluid().params().surfaceHeight() - root.getPosition().y;
+      depth += experiment.depthWeight() * Math.max(0, below - experiment.depthThreshold());
+    }
     speed += experiment.speedWeight() * Math.abs(root.getLinearVelocity().x - experiment.goalSpeed());
     energy += experiment.energyWeight() * (legacyEnergy ? s.legacyStepEnergy() : s.stepEnergy());
     double d = orientationDeviation(root.getAngle(), s.startAngle(), legacyOrientation);
@@ -61,7 +78,7 @@ public final class CostFunction implements StepObserver {
     Swimmer s = e.swimmer();
     double x = s.root().getPosition().x - s.startX();
     double disp = experiment.displacementWeight() * Math.abs(experiment.goalDisplacement() - x);
-    return new CostTerms(speed, disp, energy, orientation);
+    return new CostTerms(speed, disp, energy, orientation, depth);
   }
 
   public ExperimentSpec experiment() {

@@ -1,11 +1,31 @@
 package org.swim2d.optimize.cost;
 
 /**
- * The four weighted terms of paper eq. 9, {@code E = w1 Espeed + w2 Edisp + w3 Eenergy + w4 Eorientation}; each
- * value here already includes its weight, so they add up to the cost.
+ * The weighted terms of paper eq. 9, {@code E = w1 Espeed + w2 Edisp + w3 Eenergy + w4 Eorientation}, plus the
+ * depth term {@code w5 Edepth} that goes beyond the paper (0 unless an experiment weights it); each value here
+ * already includes its weight, so they add up to the cost.
  */
-public record CostTerms(double speed, double displacement, double energy, double orientation) {
+public record CostTerms(double speed, double displacement, double energy, double orientation, double depth) {
+  /** The paper's four terms, no depth term. */
+  public CostTerms(double speed, double displacement, double energy, double orientation) {
+    this(speed, displacement, energy, orientation, 0);
+  }
+
   public double total() {
-    return speed + displacement + energy + orientation;
+    return speed + displacement + energy + orientation + depth;
+  }
+
+  /** The mean of several episodes' terms, term by term (the cost of a robust experiment). */
+  public static CostTerms mean(java.util.List<CostTerms> all) {
+    double s = 0, x = 0, e = 0, o = 0, d = 0;
+    for (CostTerms t : all) {
+      s += t.speed;
+      x += t.displacement;
+      e += t.energy;
+      o += t.orientation;
+      d += t.depth;
+    }
+    int n = all.size();
+    return new CostTerms(s / n, x / n, e / n, o / n, d / n);
   }
 }

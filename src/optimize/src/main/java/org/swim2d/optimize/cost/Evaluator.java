@@ -1,5 +1,6 @@
 package org.swim2d.optimize.cost;
 
+import java.util.ArrayList;
 import java.util.List;
 import org.swim2d.control.Episode;
 import org.swim2d.control.EpisodeSettings;
@@ -8,10 +9,15 @@ import org.swim2d.control.SwimStatistics;
 import org.swim2d.control.Swimmer;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.physics.FluidParams;
 
 /**
  * Runs one episode of a character and experiment for a parameter vector and scores it. Thread-safe: each call
  * builds its own world, so evaluations may run in parallel and stay bit-identical.
+ *
+ * <p>A robust experiment (one with {@link ExperimentSpec#fluidVariants()}) also runs one episode per fluid variant;
+ * its cost and terms are the means over the variants (the nominal variant reuses the main episode), while the
+ * statistics are those of the main episode in the settings' own fluid.
  *
  * @param character the creature
  * @param experiment cost weights, goals and episode length
@@ -47,7 +53,38 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
     e.observe(cost).observe(stats);
     extra.forEach(e::observe);
     e.run(Episode.stepsFor(seconds, e.dt()));
-    return result(e, cost, stats);
+    EpisodeResult main = result(e, cost, stats);
+    List<ExperimentSpec.FluidVariant> variants = experiment.fluidVariants();
+    if (variants.isEmpty()) {
+      return main;
+    }
+    List<CostTerms> terms = new ArrayList<>(variants.size());
+    boolean blown = main.blownUp();
+    for (ExperimentSpec.FluidVariant v : variants) {
+      if (v.isNominal()) {
+        terms.add(main.terms());
+        continue;
+      }
+      EpisodeResult r = new Evaluator(character, experiment.withoutFluidVariants(), settings.withFluid(fluid(v)))
+          .evaluate(params, seconds, List.of());
+      blown |= r.blownUp();
+      terms.add(r.terms());
+    }
+    CostTerms mean = CostTerms.mean(terms);
+    double total = mean.total();
+    if (blown || !Double.isFinite(total)) {
+      blown = true;
+      total = BLOW_UP_PENALTY;
+    }
+    return new EpisodeResult(total, mean, main.seconds(), main.steps(), main.meanSpeed(), main.finalX(),
+        main.finalY(), main.finalAngle(), main.maxAbsAngleDeviation(), main.minWindowSpeed2s(), main.maxDepth(),
+        main.energy(), blown);
+  }
+
+  /** The settings' fluid with a variant's density and drag factors applied. */
+  public FluidParams fluid(ExperimentSpec.FluidVariant v) {
+    FluidParams f = settings.fluid();
+    return f.withDensity(f.density() * v.densityScale()).withDragCoefficient(f.dragCoefficient() * v.dragScale());
   }
 
   /** The result of an episode observed by {@code cost} and {@code stats} so far (the GUI's HUD uses this). */

@@ -1,0 +1,156 @@
+package org.swim2d.optimize.cost;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.List;
+import org.jbox2d.dynamics.Body;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.swim2d.control.Episode;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.StepObserver;
+import org.swim2d.control.spec.CharacterLoader;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+
+/**
+ * The cost terms beyond the paper: the depth term, the settling time and the mean over fluid variants, each
+ * checked against the same quantities summed by hand over the same episode.
+ */
+class ExperimentExtensionsTest {
+  @TempDir Path dir;
+
+  /** A two-box swimmer (a dense tail, so it sinks a little) with the given experiment fields. */
+  private CharacterSpec swimmer(String experimentFields) throws IOException {
+    Path f = dir.resolve("s.json");
+    Files.writeString(f, "{\"id\": \"s\", \"root\": \"a\","
+        + " \"bodies\": [ {\"name\": \"a\", \"box\": [1, 0.2], \"density\": 0.9},"
+        + " {\"name\": \"b\", \"box\": [1, 0.2], \"position\": [-1, 0], \"density\": 1.5} ],"
+        + " \"joints\": [ {\"name\": \"j\", \"parent\": \"a\", \"child\": \"b\", \"anchor\": [-0.5, 0]} ],"
+        + " \"controllers\": [ {\"joint\": \"j\", \"kp\": 2, \"kd\": 0.01,"
+        + " \"trajectory\": {\"type\": \"sine\", \"terms\": 1, \"map\": {\"period\": {\"fixed\": 0.5}}}} ],"
+        + " \"experiments\": [ {\"name\": \"default\", \"seconds\": 3, \"goalSpeed\": 0.5, " + experimentFields
+        + "} ] }");
+    return CharacterLoader.load(f);
+  }
+
+  private static final double[] X = {0.6, 0.3};
+
+  /** Per-step sums the cost should reproduce: |v - goal|, depth below the surface, steps counted. */
+  private static final class Sums implements StepObserver {
+    final double settle;
+    final double goal;
+    double speed;
+    double depth;
+    int counted;
+
+    Sums(double settle, double goal) {
+      this.settle = settle;
+      this.goal = goal;
+    }
+
+    @Override
+    public void afterStep(Episode e) {
+      if (e.time() <= settle + 1e-9) {
+        return;
+      }
+      Body root = e.swimmer().root();
+      speed += Math.abs(root.getLinearVelocity().x - goal);
+      depth += Math.max(0, e.world().fluid().params().surfaceHeight() - root.getPosition().y);
+      counted++;
+    }
+  }
+
+  private static Sums sums(CharacterSpec c, ExperimentSpec x, EpisodeSettings s) {
+    Sums sums = new Sums(x.settleSeconds(), x.goalSpeed());
+    new Evaluator(c, x, s).evaluate(X, x.seconds(), List.of(sums));
+    return sums;
+  }
+
+  @Test
+  void theLoaderReadsTheNewFieldsAndTheirDefaults() throws IOException {
+    ExperimentSpec plain = swimmer("\"weights\": {\"speed\": 1}").experiment("default");
+    assertEquals(0, plain.depthWeight());
+    assertEquals(0, plain.depthThreshold());
+    assertEquals(0, plain.settleSeconds());
+    assertEquals(List.of(), plain.fluidVariants());
+    ExperimentSpec x = swimmer("\"weights\": {\"speed\": 1, \"depth\": 4}, \"depthThreshold\": 0.2, \"settle\": 1,"
+        + " \"fluidVariants\": [{}, {\"density\": 0.8}, {\"drag\": 1.2}, {\"density\": 1.2, \"drag\": 0.8}]")
+        .experiment("default");
+    assertEquals(4, x.depthWeight());
+    assertEquals(0.2, x.depthThreshold());
+    assertEquals(1, x.settleSeconds());
+    assertEquals(List.of(ExperimentSpec.FluidVariant.NOMINAL, new ExperimentSpec.FluidVariant(0.8, 1),
+        new ExperimentSpec.FluidVariant(1, 1.2), new ExperimentSpec.FluidVariant(1.2, 0.8)), x.fluidVariants());
+  }
+
+  @Test
+  void depthTermIsTheWeightedDepthBeyondTheThresholdSummedOverSteps() throws IOException {
+    CharacterSpec c = swimmer("\"weights\": {\"depth\": 3}");
+    ExperimentSpec x = c.experiment("default");
+    EpisodeSettings s = EpisodeSettings.defaults();
+    Sums sums = sums(c, x, s);
+    EpisodeResult r = new Evaluator(c, x, s).evaluate(X);
+    assertTrue(sums.depth > 0, "the test swimmer should dip below the surface");
+    assertEquals(3 * sums.depth, r.terms().depth(), 1e-9 * sums.depth);
+    assertEquals(r.terms().depth(), r.cost(), 0);
+    CharacterSpec deep = swimmer("\"weights\": {\"depth\": 3}, \"depthThreshold\": 100");
+    assertEquals(0, new Evaluator(deep, deep.experiment("default"), s).evaluate(X).cost());
+  }
+
+  @Test
+  void settlingTimeLeavesTheFirstStepsOutOfThePerStepTerms() throws IOException {
+    EpisodeSettings s = EpisodeSettings.defaults();
+    CharacterSpec all = swimmer("\"weights\": {\"speed\": 1}");
+    CharacterSpec settled = swimmer("\"weights\": {\"speed\": 1}, \"settle\": 1");
+    Sums sums = sums(settled, settled.experiment("default"), s);
+    assertEquals(120, sums.counted); // 180 steps, the first 60 not counted
+    double full = new Evaluator(all, all.experiment("default"), s).evaluate(X).terms().speed();
+    double late = new Evaluator(settled, settled.experiment("default"), s).evaluate(X).terms().speed();
+    assertEquals(sums.speed, late, 1e-12 * sums.speed);
+    assertTrue(late < full);
+  }
+
+  @Test
+  void aRobustExperimentAveragesTheCostOverItsFluidsAndKeepsTheNominalStatistics() throws IOException {
+    EpisodeSettings s = EpisodeSettings.defaults();
+    CharacterSpec plain = swimmer("\"weights\": {\"speed\": 1, \"depth\": 1}");
+    CharacterSpec robust = swimmer("\"weights\": {\"speed\": 1, \"depth\": 1},"
+        + " \"fluidVariants\": [{}, {\"density\": 0.8}, {\"density\": 1.2, \"drag\": 0.5}]");
+    ExperimentSpec px = plain.experiment("default");
+    EpisodeResult nominal = new Evaluator(plain, px, s).evaluate(X);
+    EpisodeResult light = new Evaluator(plain, px, s.withFluid(s.fluid().withDensity(1.1 * 0.8))).evaluate(X);
+    EpisodeResult dense = new Evaluator(plain, px,
+        s.withFluid(s.fluid().withDensity(1.1 * 1.2).withDragCoefficient(0.7 * 0.5))).evaluate(X);
+    EpisodeResult r = new Evaluator(robust, robust.experiment("default"), s).evaluate(X);
+
+    double mean = (nominal.cost() + light.cost() + dense.cost()) / 3;
+    assertEquals(mean, r.cost(), 1e-12 * mean);
+    assertEquals((nominal.terms().depth() + light.terms().depth() + dense.terms().depth()) / 3,
+        r.terms().depth(), 1e-12 * mean);
+    assertEquals(r.terms().total(), r.cost(), 1e-12 * mean);
+    assertTrue(light.cost() != nominal.cost());
+    assertEquals(nominal.meanSpeed(), r.meanSpeed());
+    assertEquals(nominal.maxDepth(), r.maxDepth());
+    assertEquals(nominal.maxAbsAngleDeviation(), r.maxAbsAngleDeviation());
+  }
+
+  @Test
+  void onlyTheNominalVariantChangesNothing() throws IOException {
+    EpisodeSettings s = EpisodeSettings.defaults();
+    CharacterSpec plain = swimmer("\"weights\": {\"speed\": 1}");
+    CharacterSpec robust = swimmer("\"weights\": {\"speed\": 1}, \"fluidVariants\": [{}]");
+    EpisodeResult a = new Evaluator(plain, plain.experiment("default"), s).evaluate(X);
+    EpisodeResult b = new Evaluator(robust, robust.experiment("default"), s).evaluate(X);
+    assertEquals(a.cost(), b.cost());
+    assertEquals(a, new EpisodeResult(b.cost(), b.terms(), b.seconds(), b.steps(), b.meanSpeed(), b.finalX(),
+        b.finalY(), b.finalAngle(), b.maxAbsAngleDeviation(), b.minWindowSpeed2s(), b.maxDepth(), b.energy(),
+        b.blownUp()));
+    assertTrue(Arrays.stream(X).allMatch(Double::isFinite));
+  }
+}
