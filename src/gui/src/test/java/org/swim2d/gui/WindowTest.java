@@ -9,6 +9,8 @@ import java.awt.GraphicsEnvironment;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -74,6 +76,76 @@ class WindowTest {
     int pixels = view.getWidth() * view.getHeight();
     assertTrue(waterPixels > pixels / 5, "water pixels: " + waterPixels + " of " + pixels);
     assertTrue(bodyPixels > 300, "creature pixels: " + bodyPixels);
+  }
+
+  @Test
+  void keysAndMouseDriveTheWindow() throws Exception {
+    assumeFalse(GraphicsEnvironment.isHeadless(), "no display: run under xvfb-run");
+    SwingUtilities.invokeAndWait(() -> {
+      frame = SwimGui.open("paddle");
+      frame.setBounds(0, 0, 1280, 860);
+      frame.validate();
+      frame.app().setPaused(true);
+      frame.start();
+    });
+    Robot robot = new Robot();
+    robot.setAutoDelay(20);
+    robot.waitForIdle();
+    var app = frame.app();
+    Point at = frame.view().getLocationOnScreen();
+    // Click the view to give it the keys, then resume with P.
+    robot.mouseMove(at.x + 40, at.y + 40);
+    robot.mousePress(InputEvent.BUTTON3_DOWN_MASK);
+    robot.mouseRelease(InputEvent.BUTTON3_DOWN_MASK);
+    robot.waitForIdle();
+    type(robot, KeyEvent.VK_P);
+    Thread.sleep(500);
+    robot.waitForIdle();
+    assertTrue(!app.paused() && app.simulation().episode().steps() > 5, "P resumes: " + app.simulation().episode().steps());
+    type(robot, KeyEvent.VK_P);
+    robot.waitForIdle();
+    assertTrue(app.paused());
+    long steps = app.simulation().episode().steps();
+    type(robot, KeyEvent.VK_S);
+    robot.waitForIdle();
+    assertEquals(steps + 1, app.simulation().episode().steps(), "S steps once");
+    type(robot, KeyEvent.VK_SPACE);
+    robot.waitForIdle();
+    assertEquals(1, app.simulation().interaction().bombs().size(), "space launches a bomb");
+    // Left-drag on the deck grabs it with a mouse joint.
+    var deck = app.simulation().episode().swimmer().root().getPosition();
+    int sx = at.x + (int) Math.round(app.camera().screenX(deck.x));
+    int sy = at.y + (int) Math.round(app.camera().screenY(deck.y));
+    robot.mouseMove(sx, sy);
+    robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+    robot.mouseMove(sx, sy - 60);
+    robot.waitForIdle();
+    assertTrue(app.simulation().interaction().grabbed() != null, "left-drag grabs the body under the mouse");
+    robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+    robot.waitForIdle();
+    assertTrue(app.simulation().interaction().grabbed() == null);
+    double scale = app.camera().scale();
+    robot.mouseWheel(-1);
+    robot.waitForIdle();
+    assertEquals(scale * 1.05, app.camera().scale(), 1e-6, "wheel zooms");
+    String before = app.scene().name();
+    type(robot, KeyEvent.VK_CLOSE_BRACKET);
+    robot.waitForIdle();
+    assertTrue(!app.scene().name().equals(before), "] goes to the next scene");
+    type(robot, KeyEvent.VK_OPEN_BRACKET);
+    robot.waitForIdle();
+    assertEquals(before, app.scene().name(), "[ comes back");
+    type(robot, KeyEvent.VK_H);
+    robot.waitForIdle();
+    assertTrue(app.draw().help, "H shows the help overlay");
+    BufferedImage shot = robot.createScreenCapture(frame.getBounds());
+    Files.createDirectories(Paths.get("target", "screenshots"));
+    ImageIO.write(shot, "png", Paths.get("target", "screenshots", "window-keys.png").toFile());
+  }
+
+  private static void type(Robot robot, int key) {
+    robot.keyPress(key);
+    robot.keyRelease(key);
   }
 
   private static Color blend(Color fg, Color bg) {

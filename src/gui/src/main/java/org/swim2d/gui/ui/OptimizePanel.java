@@ -32,6 +32,8 @@ import org.swim2d.optimize.search.SearchSettings;
 public final class OptimizePanel extends Section {
   /** Least time between two replays of a new best, ms (early improvements come many a second). */
   static final int REPLAY_EVERY_MS = 1000;
+  /** Simulated seconds a replayed candidate swims before a newer best replaces it. */
+  static final double REPLAY_SECONDS = 3;
 
   private final SwimApp app;
   private final JComboBox<String> experiments = new JComboBox<>();
@@ -216,11 +218,23 @@ public final class OptimizePanel extends Section {
       app.setStatus("optimizing: " + line);
     }
     long now = System.currentTimeMillis();
-    if (pendingBest != null && replay.isSelected() && now - lastReplay >= REPLAY_EVERY_MS) {
+    if (pendingBest != null && replay.isSelected() && now - lastReplay >= REPLAY_EVERY_MS && replayDue()) {
       showBest(pendingBest, pendingCost);
       pendingBest = null;
       lastReplay = now;
     }
+  }
+
+  /**
+   * A new best replaces the replay once the shown one has swum {@link #REPLAY_SECONDS} (or its whole episode), so
+   * each candidate is seen long enough to judge it, however fast improvements come.
+   */
+  private boolean replayDue() {
+    if (!app.scene().equals(replayScene)) {
+      return true;
+    }
+    var sim = app.simulation();
+    return sim.pastEnd() || sim.episode().time() >= Math.min(REPLAY_SECONDS, sim.episodeSeconds());
   }
 
   private void showBest(double[] x, double cost) {

@@ -426,7 +426,8 @@ public final class SwimApp {
 
   public Overlay overlay(boolean marks) {
     String source = sim.scene().parts().isEmpty() ? scene.name() : sim.scene().parts().get(0).paramsSource();
-    String title = scene.name().startsWith(source) ? scene.name() : scene.name() + "   [" + source + "]";
+    String title = scene.name().startsWith(source) || sim.scene().parts().size() > 1 ? scene.name()
+        : scene.name() + "   [" + source + "]";
     return new Overlay(title, marks && paused, marks && recording(), clock.speed(), fps, status);
   }
 

@@ -113,7 +113,11 @@ public final class HudRenderer {
     }
     int width = panelWidth(g, "Keys and mouse", lines);
     int height = 30 + 16 * lines.size();
-    panel(g, (cam.width() - width) / 2, Math.max(10, (cam.height() - height) / 2), "Keys and mouse", lines);
+    int x = (cam.width() - width) / 2;
+    int y = Math.max(10, (cam.height() - height) / 2);
+    g.setColor(Palette.SKY);
+    g.fill(new RoundRectangle2D.Double(x, y, width, height, 10, 10)); // opaque: the help must be readable
+    panel(g, x, y, "Keys and mouse", lines);
   }
 
   /** A banner in the top-right corner (the HUD has the top-left). */
