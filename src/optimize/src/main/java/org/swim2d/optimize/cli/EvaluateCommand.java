@@ -170,6 +170,7 @@ final class EvaluateCommand implements Callable<Integer> {
     terms.put("displacement", r.terms().displacement());
     terms.put("energy", r.terms().energy());
     terms.put("orientation", r.terms().orientation());
+    terms.put("depth", r.terms().depth());
     m.put("terms", terms);
     m.put("seconds", simulatedSeconds(r, settings));
     m.put("steps", r.steps());

@@ -91,6 +91,15 @@ final class ListCommand implements Callable<Integer> {
     if (e.displacementWeight() > 0) {
       g.add("x " + Values.format(e.goalDisplacement()) + " m");
     }
+    if (e.depthWeight() > 0) {
+      g.add("depth <= " + Values.format(e.depthThreshold()) + " m (w " + Values.format(e.depthWeight()) + ")");
+    }
+    if (e.settleSeconds() > 0) {
+      g.add("after " + Values.format(e.settleSeconds()) + " s");
+    }
+    if (!e.fluidVariants().isEmpty()) {
+      g.add("mean of " + e.fluidVariants().size() + " fluids");
+    }
     return g.isEmpty() ? "-" : String.join(", ", g);
   }
 

@@ -203,9 +203,18 @@ final class Optimization {
     x.put("seconds", e.seconds());
     x.put("goalSpeed", e.goalSpeed());
     x.put("goalDisplacement", e.goalDisplacement());
-    x.put("weights", Map.of("speed", e.speedWeight(), "displacement", e.displacementWeight(), "energy",
-        e.energyWeight(), "orientation", e.orientationWeight()));
+    Map<String, Object> w = new LinkedHashMap<>();
+    w.put("speed", e.speedWeight());
+    w.put("displacement", e.displacementWeight());
+    w.put("energy", e.energyWeight());
+    w.put("orientation", e.orientationWeight());
+    w.put("depth", e.depthWeight());
+    x.put("weights", w);
     x.put("orientationThreshold", e.orientationThreshold());
+    x.put("depthThreshold", e.depthThreshold());
+    x.put("settle", e.settleSeconds());
+    x.put("fluidVariants", e.fluidVariants().stream()
+        .map(v -> Map.of("density", v.densityScale(), "drag", v.dragScale())).toList());
     m.put("experiment", x);
     return m;
   }
@@ -368,6 +377,7 @@ final class Optimization {
       terms.put("displacement", best.terms().displacement());
       terms.put("energy", best.terms().energy());
       terms.put("orientation", best.terms().orientation());
+      terms.put("depth", best.terms().depth());
       dir.writeParams(job.character().layout(), x, metadata(job, result.bestCost()));
     }
     dir.writeHistory(rows);

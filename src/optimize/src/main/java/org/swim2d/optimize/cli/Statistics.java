@@ -13,6 +13,9 @@ final class Statistics {
     line(out, "  displacement term", Values.brief(r.terms().displacement()));
     line(out, "  energy term", Values.brief(r.terms().energy()));
     line(out, "  orientation term", Values.brief(r.terms().orientation()));
+    if (r.terms().depth() != 0) {
+      line(out, "  depth term", Values.brief(r.terms().depth()));
+    }
     line(out, "seconds", Values.brief(seconds) + " (" + r.steps() + " steps)");
     line(out, "mean speed", Values.brief(r.meanSpeed()) + " m/s");
     line(out, "final x", Values.brief(r.finalX()) + " m from the start");

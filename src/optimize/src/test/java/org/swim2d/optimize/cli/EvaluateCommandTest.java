@@ -52,13 +52,14 @@ class EvaluateCommandTest {
     assertEquals(r.cost(), j.get("cost").asDouble());
     assertEquals(r.terms().displacement(), j.get("terms").get("displacement").asDouble());
     double sum = 0;
-    for (String t : List.of("speed", "displacement", "energy", "orientation")) {
+    for (String t : List.of("speed", "displacement", "energy", "orientation", "depth")) {
       sum += j.get("terms").get(t).asDouble();
     }
     assertEquals(j.get("cost").asDouble(), sum, 0, "the weighted terms add up to the cost");
     // tadpole default: weights 0/1/0/0, goal x = 5 m, so the cost is |5 - final_x|
     assertEquals(Math.abs(5 - j.get("final_x").asDouble()), j.get("cost").asDouble(), 1e-12);
     assertEquals(0.0, j.get("terms").get("speed").asDouble());
+    assertEquals(0.0, j.get("terms").get("depth").asDouble(), "no depth term in the paper's experiments");
     assertEquals(10.0, j.get("seconds").asDouble());
     assertEquals(600, j.get("steps").asInt());
     assertEquals(r.meanSpeed(), j.get("mean_speed").asDouble());

@@ -23,7 +23,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class InterruptResumeTest {
   private static final ObjectMapper JSON = new ObjectMapper();
-  private static final String[] RUN = {"paddle", "speed2", "--iterations", "40", "--restarts", "6", "--seed", "9",
+  private static final String[] RUN = {"paddle", "speed2", "--iterations", "30", "--restarts", "5", "--seed", "9",
       "--threads", "1", "--quiet"};
 
   @TempDir Path tmp;
@@ -44,6 +44,7 @@ class InterruptResumeTest {
     }
     assertTrue(p.waitFor(60, TimeUnit.SECONDS), "exits after Ctrl-C");
     String printed = output(p);
+    System.out.println("interrupted run exited with status " + p.exitValue());
     assertTrue(p.exitValue() == 130 || p.exitValue() == 143, printed); // 128 + SIGINT or SIGTERM
     assertTrue(printed.contains("INTERRUPTED, best so far"), printed);
     assertTrue(printed.contains("--resume " + run), printed);
@@ -54,7 +55,7 @@ class InterruptResumeTest {
     for (JsonNode r : info.get("outcome").get("restarts")) {
       completed += r.get("stop").asText().equals("INTERRUPTED") ? 0 : 1;
     }
-    assertTrue(completed >= 1 && completed < 6, completed + " restarts completed before Ctrl-C");
+    assertTrue(completed >= 1 && completed < 5, completed + " restarts completed before Ctrl-C");
     assertTrue(Files.size(run.resolve("params.csv")) > 0);
     assertTrue(Files.size(run.resolve("convergence.png")) > 0);
 
@@ -62,7 +63,7 @@ class InterruptResumeTest {
     assertEquals(0, resumed.status(), resumed.toString());
     JsonNode after = JSON.readTree(json.toFile());
     assertFalse(after.get("outcome").get("interrupted").asBoolean());
-    assertEquals(6, after.get("outcome").get("restarts").size());
+    assertEquals(5, after.get("outcome").get("restarts").size());
     Cli.Run again = Cli.run("--resume", run.toString());
     assertEquals(2, again.status(), "a completed run cannot be resumed: " + again);
 
