@@ -82,11 +82,6 @@ final class Targets {
     return !word.contains("/") && Files.isRegularFile(library.folder().resolve(word + ".json"));
   }
 
-  /** The experiment named, or the default one; the message lists the valid names. */
-  static ExperimentSpec experiment(CharacterSpec character, String name) {
-    return character.experiment(name);
-  }
-
   /** A path given on the command line, checked to be a readable regular file. */
   static Path existingFile(String what, String path) {
     Path p = Paths.get(path);
