@@ -18,12 +18,13 @@ import java.util.function.DoubleSupplier;
  *   <li>{@code bare}: the same bodies and joints in plain JBox2D, built and stepped as many steps (they fall
  *       freely: there is no fluid);
  *   <li>{@code bareQuiet}: the same on swim2d's {@code QuietBroadPhase}, as the episode's world is;
+ *   <li>{@code replay}: stock JBox2D moving the same bodies along the episode's own trajectory ({@link Replay});
  *   <li>{@code fluid}: {@code FluidController.apply()} as many times, on 20 states spread over the episode;
  *   <li>{@code control}: {@code Swimmer.actuate(t)} as many times, on the same states.
  * </ul>
  *
  * <p>Usage: {@code Interleaved [seconds-per-case] [case...]}; output lines {@code RESULT case variant median_ms
- * p10_ms p90_ms n} and {@code RATIO case episode/bare episode/bareQuiet}.
+ * p10_ms p90_ms n} and {@code RATIO case episode/bare episode/bareQuiet episode/replay rounds}.
  */
 public final class Interleaved {
   private static volatile double sink;
@@ -48,11 +49,16 @@ public final class Interleaved {
     BenchCase.Fixture f = c.load();
     Snapshots snaps = new Snapshots(f, 20);
     int steps = f.steps();
-    String[] names = {"episode", "bare", "bareQuiet", "fluid", "control"};
+    Replay replay = Replay.record(f, false);
+    if (!replay.matches()) {
+      throw new IllegalStateException(c.id + ": the replay does not reproduce the episode");
+    }
+    String[] names = {"episode", "bare", "bareQuiet", "replay", "fluid", "control"};
     DoubleSupplier[] variants = {
         () -> f.evaluator().evaluate(f.params()).cost(),
         () -> f.bare().run(steps),
         () -> f.bareQuiet().run(steps),
+        () -> replay.run(),
         () -> {
           double s = 0;
           for (int i = 0; i < steps; i++) {
@@ -83,7 +89,8 @@ public final class Interleaved {
         }
       }
       double ep = median(perVariant[0]);
-      roundRatios.add(new double[] {ep / median(perVariant[1]), ep / median(perVariant[2])});
+      roundRatios.add(new double[] {ep / median(perVariant[1]), ep / median(perVariant[2]),
+          ep / median(perVariant[3])});
     });
     for (int v = 0; v < variants.length; v++) {
       double[] s = samples.get(v).stream().mapToDouble(Double::doubleValue).toArray();
@@ -93,7 +100,9 @@ public final class Interleaved {
     }
     double[] r0 = roundRatios.stream().mapToDouble(r -> r[0]).toArray();
     double[] r1 = roundRatios.stream().mapToDouble(r -> r[1]).toArray();
-    System.out.printf(Locale.ROOT, "RATIO\t%s\t%.4f\t%.4f\t%d%n", c.id, median(r0), median(r1), r0.length);
+    double[] r2 = roundRatios.stream().mapToDouble(r -> r[2]).toArray();
+    System.out.printf(Locale.ROOT, "RATIO\t%s\t%.4f\t%.4f\t%.4f\t%d%n", c.id, median(r0), median(r1), median(r2),
+        r0.length);
   }
 
   interface RoundSink {

@@ -17,6 +17,6 @@ public record SineTerm(double amplitude, double period, double phase) {
   }
 
   public double value(double x) {
-    return amplitude * StrictMath.sin(Angles.TWO_PI * x / period + phase);
+    return amplitude * FdlibmSin.sin(Angles.TWO_PI * x / period + phase); // = StrictMath.sin, faster
   }
 }
