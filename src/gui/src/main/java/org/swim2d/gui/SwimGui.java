@@ -30,6 +30,10 @@ public final class SwimGui {
           + "       swim-gui render <character> [<experiment>] <params.csv> --out FILE.gif|FILE.png [--seconds T]");
       System.exit(args.length > 2 ? 2 : 0);
     }
+    if (java.awt.GraphicsEnvironment.isHeadless()) {
+      System.err.println("swim-gui: no display (DISPLAY is not set); 'swim-gui render ...' draws without one");
+      System.exit(2);
+    }
     SwingUtilities.invokeAndWait(() -> open(args).start());
   }
 

@@ -25,9 +25,29 @@ import org.swim2d.gui.ui.SwimApp;
 class HudCostTest {
   @TempDir Path dir;
 
+  /** tadpole.json with its default experiment scored over three fluids (density and drag varied). */
+  private Path robustTadpole() throws Exception {
+    var json = new ObjectMapper();
+    var root = (com.fasterxml.jackson.databind.node.ObjectNode) json.readTree(
+        TestFiles.root().resolve("characters/tadpole.json").toFile());
+    root.put("id", "robustTadpole");
+    var experiments = json.createArrayNode();
+    var e = (com.fasterxml.jackson.databind.node.ObjectNode) root.get("experiments").get(0).deepCopy();
+    e.set("fluidVariants", json.readTree("[{\"density\": 0.9, \"drag\": 1.2}, {}, {\"density\": 1.2}]"));
+    experiments.add(e);
+    root.set("experiments", experiments);
+    Path file = dir.resolve("robustTadpole.json");
+    json.writeValue(file.toFile(), root);
+    return file;
+  }
+
   @ParameterizedTest
-  @CsvSource({"tadpole, default, 3", "paddle, speed2, 5", "humanFlyRefTraj, default, 7"})
+  @CsvSource({"tadpole, default, 3", "paddle, speed2, 5", "humanFlyRefTraj, default, 7", "robust, default, 9"})
   void hudCostAtTheEpisodesEndEqualsEvaluate(String character, String experiment, long seed) throws Exception {
+    boolean robust = character.equals("robust");
+    if (robust) {
+      character = robustTadpole().toString(); // an experiment scored as the mean over three fluids
+    }
     Path file = TestFiles.params(dir, character, experiment, seed);
     TestFiles.Run cli = TestFiles.swimOptimize("evaluate", character, experiment, file.toString(), "--json");
     assertEquals(0, cli.status(), cli.err());
@@ -35,7 +55,9 @@ class HudCostTest {
     double expected = json.get("cost").asDouble();
 
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
-    assertTrue(app.openParameters(file), app.lastError());
+    assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
+        new org.swim2d.gui.scene.ScenePart(character, experiment, file, null)),
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
     app.setPaused(true);
     long steps = Episode.stepsFor(json.get("seconds").asDouble(), app.simulation().episode().dt());
     for (long k = 0; k < steps - 1; k++) {
@@ -47,8 +69,10 @@ class HudCostTest {
     assertNotNull(hud.atEnd());
     assertTrue(hud.pristine());
     assertEquals(expected, hud.atEnd().cost(), 0.0, "HUD cost at the end vs swim-optimize evaluate");
-    assertEquals(expected, hud.cost(), 0.0, "cost so far at the end");
-    assertEquals(json.get("terms").get("displacement").asDouble(), hud.terms().displacement(), 0.0);
+    if (!robust) { // a robust experiment's live cost is this fluid's; its end result is the mean over fluids
+      assertEquals(expected, hud.cost(), 0.0, "cost so far at the end");
+    }
+    assertEquals(json.get("terms").get("displacement").asDouble(), hud.atEnd().terms().displacement(), 0.0);
     assertEquals(json.get("mean_speed").asDouble(), hud.swimmers().get(0).meanSpeed(), 0.0);
     assertEquals(json.get("energy").asDouble(), hud.swimmers().get(0).energy(), 0.0);
 

@@ -62,6 +62,9 @@ public final class ScreenshotHarness {
       });
       Thread.sleep((long) (1000 * Double.parseDouble(opts.get("optimize"))));
     }
+    if (opts.containsKey("running")) {
+      SwingUtilities.invokeAndWait(() -> f[0].app().setPaused(false));
+    }
     Robot robot = new Robot();
     robot.waitForIdle();
     SwingUtilities.invokeAndWait(() -> f[0].getRootPane().paintImmediately(f[0].getRootPane().getBounds()));

@@ -36,7 +36,7 @@ public final class TestFiles {
     for (int i = 0; i < x.length; i++) {
       x[i] = -0.3 + 0.6 * r.nextDouble();
     }
-    Path file = folder.resolve(character + "_" + experiment + "_" + seed + ".csv");
+    Path file = folder.resolve(spec.id() + "_" + experiment + "_" + seed + ".csv");
     ParameterFile.write(file, spec.layout(), x, ParameterFile.metadata(character, experiment, 0));
     return file;
   }

@@ -60,6 +60,7 @@ public final class RunFolderWriter {
       terms.put("displacement", best.terms().displacement());
       terms.put("energy", best.terms().energy());
       terms.put("orientation", best.terms().orientation());
+      terms.put("depth", best.terms().depth());
       dir.writeParams(character.layout(), x, metadata(result.bestCost()));
     }
     dir.writeHistory(rows);
@@ -103,9 +104,18 @@ public final class RunFolderWriter {
     x.put("seconds", experiment.seconds());
     x.put("goalSpeed", experiment.goalSpeed());
     x.put("goalDisplacement", experiment.goalDisplacement());
-    x.put("weights", Map.of("speed", experiment.speedWeight(), "displacement", experiment.displacementWeight(),
-        "energy", experiment.energyWeight(), "orientation", experiment.orientationWeight()));
+    Map<String, Object> w = new LinkedHashMap<>();
+    w.put("speed", experiment.speedWeight());
+    w.put("displacement", experiment.displacementWeight());
+    w.put("energy", experiment.energyWeight());
+    w.put("orientation", experiment.orientationWeight());
+    w.put("depth", experiment.depthWeight());
+    x.put("weights", w);
     x.put("orientationThreshold", experiment.orientationThreshold());
+    x.put("depthThreshold", experiment.depthThreshold());
+    x.put("settle", experiment.settleSeconds());
+    x.put("fluidVariants", experiment.fluidVariants().stream()
+        .map(v -> Map.of("density", v.densityScale(), "drag", v.dragScale())).toList());
     m.put("experiment", x);
     return m;
   }

@@ -8,8 +8,10 @@ import org.swim2d.physics.WorldSettings;
 import picocli.CommandLine.Option;
 
 /**
- * The fluid and legacy flags that optimize, evaluate and render share (design.md): each changes one field of the
- * default fluid (density 1.1, drag 0.7, p 1, C_b 1, no flow, no lift).
+ * The fluid, step-rate and legacy flags that optimize, evaluate and render share (design.md), with the command
+ * line's names: each changes one field of the default fluid (density 1.1, drag 0.7, p 1, C_b 1, no flow, no lift).
+ * (The command line's own {@code FluidOptions} keeps its {@code settings()} package-private, so render has this
+ * copy.)
  */
 public final class FluidOptions {
   @Option(names = "--density", paramLabel = "D", description = "fluid density (default 1.1)")
@@ -29,6 +31,9 @@ public final class FluidOptions {
 
   @Option(names = "--lift", paramLabel = "L", description = "lift coefficient (default 0: no lift)")
   Double lift;
+
+  @Option(names = "--hz", paramLabel = "HZ", description = "world steps per simulated second, in (0, 10000] (default 60)")
+  Double hz;
 
   @Option(names = "--legacy", paramLabel = "SWITCHES",
       description = "comma-separated legacy switches to turn back on, or 'all'")
@@ -55,7 +60,14 @@ public final class FluidOptions {
     if (lift != null) {
       f = f.withLiftCoefficient(lift);
     }
+    WorldSettings w = WorldSettings.defaults();
+    if (hz != null) {
+      if (!(hz > 0 && hz <= 10_000)) {
+        throw new IllegalArgumentException("--hz must be in (0, 10000], was " + hz);
+      }
+      w = w.withHz(hz);
+    }
     Set<Legacy> switches = Legacy.parse(legacy);
-    return new EpisodeSettings(f, WorldSettings.defaults(), switches);
+    return new EpisodeSettings(f, w, switches);
   }
 }

@@ -152,7 +152,15 @@ public final class ControlsPanel extends JPanel {
     JButton reset = new JButton("Reset");
     reset.setToolTipText("Re-read the scene's files and start again at t = 0 (R)");
     reset.addActionListener(e -> app.reset());
-    s.row(pause, step, reset);
+    JButton quit = new JButton("Quit");
+    quit.setToolTipText("Close the window (stops an optimization, writing its run folder, and a recording)");
+    quit.addActionListener(e -> {
+      java.awt.Window w = javax.swing.SwingUtilities.getWindowAncestor(this);
+      if (w != null) {
+        w.dispatchEvent(new java.awt.event.WindowEvent(w, java.awt.event.WindowEvent.WINDOW_CLOSING));
+      }
+    });
+    s.row(pause, step, reset, quit);
     for (double v : PlaybackClock.SPEEDS) {
       speed.addItem(label(v));
     }
@@ -207,11 +215,11 @@ public final class ControlsPanel extends JPanel {
     check(grid, "Bodies", () -> d.bodies, v -> d.bodies = v, "Each character's bodies in its colour");
     check(grid, "Joints", () -> d.joints, v -> d.joints = v, "Revolute joints: anchors and body links");
     check(grid, "Drag vectors", () -> d.dragVectors, v -> d.dragVectors = v,
-        "Drag force at each leading sample point (yellow; 0.5 m per N)");
+        "Drag force at each leading sample point (yellow; 2 m per N, at most 1.5 m)");
     check(grid, "Submerged", () -> d.submerged, v -> d.submerged = v,
         "Each body's submerged polygon, as the fluid clipped it");
     check(grid, "Buoyancy", () -> d.buoyancy, v -> d.buoyancy = v,
-        "Buoyant force at each submerged centroid (green; 0.2 m per N)");
+        "Buoyant force at each submerged centroid (green; 0.5 m per N, at most 1.5 m)");
     check(grid, "Lift vectors", () -> d.liftVectors, v -> d.liftVectors = v, "Lift forces (pink), when lift is on");
     check(grid, "Shoulder phase", () -> d.shoulderPhase, v -> d.shoulderPhase = v,
         "The human's right-shoulder phase, which drives its other joints");

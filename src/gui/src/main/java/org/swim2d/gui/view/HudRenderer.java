@@ -61,11 +61,15 @@ public final class HudRenderer {
     if (h.terms() != null) {
       lines.add(new Line(String.format("cost so far %12.6g  (%s)", h.cost(), h.experiment()), Palette.TEXT));
       lines.add(new Line(String.format("  speed %.4g  disp %.4g  energy %.4g  orient %.4g", h.terms().speed(),
-          h.terms().displacement(), h.terms().energy(), h.terms().orientation()), Palette.TEXT_DIM));
+          h.terms().displacement(), h.terms().energy(), h.terms().orientation())
+          + (h.terms().depth() != 0 ? String.format("  depth %.4g", h.terms().depth()) : ""), Palette.TEXT_DIM));
     }
     EpisodeResult end = h.atEnd();
     if (end != null) {
       String tail = h.pristine() ? "= swim-optimize evaluate" : "fluid/settings/hands changed it";
+      if (sim.fluidsScored() > 1) {
+        tail = "mean over " + sim.fluidsScored() + " fluids, " + tail;
+      }
       lines.add(new Line(String.format("cost at %.4g s: %.9g  (%s)", end.seconds(), end.cost(), tail),
           h.pristine() ? Palette.GOOD : Palette.WARN));
     }

@@ -36,9 +36,11 @@ import org.swim2d.physics.FluidController;
  */
 public final class WorldRenderer {
   /** Arrow length per newton of buoyancy, m. */
-  public static final double BUOYANCY_SCALE = 0.2;
+  public static final double BUOYANCY_SCALE = 0.5;
   /** Arrow length per newton of drag or lift, m. */
-  public static final double FORCE_SCALE = 0.5;
+  public static final double FORCE_SCALE = 2;
+  /** Longest force arrow drawn, m (a paddle's forces are tens of newtons, a tadpole's tenths). */
+  public static final double MAX_ARROW = 1.5;
   /** Opacity of a body's fill (its outline is opaque). */
   public static final double FILL_ALPHA = 0.75;
 
@@ -260,12 +262,17 @@ public final class WorldRenderer {
       double sx = cam.screenX(cx);
       double sy = cam.screenY(cy);
       g.fill(new Ellipse2D.Double(sx - 3, sy - 3, 6, 6));
-      arrow(g, cam, cx, cy, 0, Math.min(3, fluid.buoyancyForceY(i) * BUOYANCY_SCALE), true);
+      arrow(g, cam, cx, cy, 0, Math.min(MAX_ARROW, fluid.buoyancyForceY(i) * BUOYANCY_SCALE), true);
     }
   }
 
   /** A segment from (x, y) along (dx, dy) world metres, with a small head when {@code head}. */
   private static void arrow(Graphics2D g, Camera cam, double x, double y, double dx, double dy, boolean head) {
+    double length = Math.hypot(dx, dy);
+    if (length > MAX_ARROW) {
+      dx *= MAX_ARROW / length;
+      dy *= MAX_ARROW / length;
+    }
     double sx = cam.screenX(x);
     double sy = cam.screenY(y);
     double ex = cam.screenX(x + dx);
