@@ -19,6 +19,11 @@
       <artifactId>swim-control</artifactId>
       <version>${project.version}</version>
     </dependency>
+    <!-- run.json and the JSON of evaluate. -->
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+    </dependency>
     <dependency>
       <groupId>org.apache.commons</groupId>
       <artifactId>commons-math3</artifactId>

@@ -130,6 +130,7 @@ final class Optimization {
   /** The job of {@code --resume DIR}, rebuilt from DIR/run.json. */
   static Optimization resume(SwimOptimize c) {
     if (!c.words.isEmpty() || c.iterations != null || c.population != null || c.sigma != null || c.seed != null
+        || c.start != null || c.stopCost != null || c.fullCovariance
         || c.restarts != null || c.ipop || c.out != null || c.fluid.any()) {
       throw new InputException("--resume takes every setting from DIR/run.json; only --threads and --quiet may "
           + "be given with it");

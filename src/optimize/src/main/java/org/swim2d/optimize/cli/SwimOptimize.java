@@ -105,6 +105,19 @@ public final class SwimOptimize implements Callable<Integer> {
   @Option(names = "--sigma", paramLabel = "S", description = "Initial step size, > 0 (default: the experiment's, 0.2).")
   Double sigma;
 
+  @Option(names = "--start", paramLabel = "X",
+      description = "Every coordinate of the start vector (default: the experiment's, the original's 0.05).")
+  Double start;
+
+  @Option(names = "--stop-cost", paramLabel = "C",
+      description = "Stop a restart once its best cost is at most C (default: the experiment's, e.g. 1e-10 for "
+          + "the tadpole); -Infinity never stops early.")
+  Double stopCost;
+
+  @Option(names = "--full-covariance",
+      description = "Adapt the full covariance matrix (default: diagonal for the whole run, as the original).")
+  boolean fullCovariance;
+
   @Option(names = "--seed", paramLabel = "S",
       description = "Run seed; restart k is seeded from it and k (default " + DEFAULT_SEED + ", printed and recorded).")
   Long seed;
@@ -164,6 +177,18 @@ public final class SwimOptimize implements Callable<Integer> {
         throw new InputException("--sigma must be > 0, was " + Values.format(v));
       }
       s = s.withSigma(v);
+    }
+    if (start != null) {
+      s = s.withInitialValue(FluidOptions.finite("--start", start));
+    }
+    if (stopCost != null) {
+      if (Double.isNaN(stopCost) || stopCost == Double.POSITIVE_INFINITY) {
+        throw new InputException("--stop-cost must be a number or -Infinity, was " + stopCost);
+      }
+      s = s.withStopCost(stopCost);
+    }
+    if (fullCovariance) {
+      s = s.withCovariance(SearchSettings.Covariance.FULL);
     }
     s = s.withSeed(seed == null ? DEFAULT_SEED : seed);
     if (restarts != null) {

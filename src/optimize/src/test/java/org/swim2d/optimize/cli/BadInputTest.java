@@ -93,6 +93,8 @@ class BadInputTest {
         Arguments.of("paddle speed2 --population 1 --out {out}/r", "--population must be in [2, "),
         Arguments.of("paddle speed2 --sigma -0.1 --out {out}/r", "--sigma must be > 0, was -0.1"),
         Arguments.of("paddle speed2 --sigma NaN --out {out}/r", "--sigma must be a finite number, was NaN"),
+        Arguments.of("paddle speed2 --stop-cost Infinity --out {out}/r", "--stop-cost must be a number or -Infinity, was Infinity"),
+        Arguments.of("paddle speed2 --start NaN --out {out}/r", "--start must be a finite number, was NaN"),
         Arguments.of("paddle speed2 --restarts 0 --out {out}/r", "--restarts must be in [1, 10000], was 0"),
         Arguments.of("paddle speed2 --restarts 40 --ipop --population 9 --out {out}/r", "exceeds 1048576"),
         Arguments.of("paddle speed2 --drag-exponent 3 --out {out}/r", "--drag-exponent must be in [1, 2], was 3"),

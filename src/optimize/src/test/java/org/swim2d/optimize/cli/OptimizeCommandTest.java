@@ -122,6 +122,18 @@ class OptimizeCommandTest {
   }
 
   @Test
+  void searchOptionsOverrideTheExperimentsAndAreRecorded() throws IOException {
+    Path d = tmp.resolve("o");
+    Cli.Run r = Cli.run("tadpole", "medIters", "--start", "0.1", "--stop-cost", "4", "--full-covariance", "--quiet",
+        "--out", d.toString());
+    assertEquals(0, r.status(), r.toString());
+    JsonNode s = JSON.readTree(d.resolve("run.json").toFile()).get("settings");
+    assertEquals(0.1, s.get("initialValue").asDouble());
+    assertEquals(4.0, s.get("stopCost").asDouble());
+    assertEquals("FULL", s.get("covariance").asText());
+  }
+
+  @Test
   void theDefaultSeedIsFixedAndPrinted() {
     Cli.Run r = Cli.run("paddle", "speed2", "--iterations", "1", "--out", tmp.resolve("d").toString());
     assertEquals(0, r.status(), r.toString());
