@@ -20,7 +20,8 @@ class CharacterFilesTest {
   @Test
   void everyOriginalIdAndTheNewCreatureIsShipped() {
     assertEquals(
-        List.of("fish", "humanCrawl", "humanCrawlRefTraj", "humanFly", "humanFlyRefTraj", "paddle", "tadpole"),
+        List.of("fish", "humanCrawl", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly", "humanFlyRefTraj", "paddle",
+            "tadpole"),
         TestCharacters.library().ids());
   }
 
@@ -32,6 +33,7 @@ class CharacterFilesTest {
     "humanCrawl, 35, 10, 9, 1",
     "humanFlyRefTraj, 16, 10, 9, 1",
     "humanCrawlRefTraj, 16, 10, 9, 1",
+    "humanCrawlSwim, 20, 10, 9, 1",
     "fish, 12, 5, 4, 2"
   })
   void dimensionsBodiesJointsAndExperiments(String id, int dims, int bodies, int joints, int experiments) {

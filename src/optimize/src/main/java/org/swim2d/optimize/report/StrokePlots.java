@@ -1,0 +1,204 @@
+package org.swim2d.optimize.report;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.util.ArrayList;
+import java.util.List;
+import org.jbox2d.collision.shapes.PolygonShape;
+import org.jbox2d.collision.shapes.ShapeType;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.knowm.xchart.BitmapEncoder;
+import org.knowm.xchart.XYChart;
+import org.knowm.xchart.XYChartBuilder;
+import org.knowm.xchart.XYSeries;
+import org.knowm.xchart.style.Styler;
+import org.knowm.xchart.style.markers.SeriesMarkers;
+import org.swim2d.control.Episode;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.StepObserver;
+import org.swim2d.control.Swimmer;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.physics.FluidParams;
+
+/**
+ * The pictures of docs/human.md, drawn with XChart off screen: {@code <name>-x.png}, the root's forward position
+ * and depth against time in the episode's fluid and with density and drag at x0.8 and x1.2;
+ * {@code <name>-joints.png}, every driven joint's angle over the last two strokes; {@code <name>-stroke.png}, a
+ * film strip of the body's outline every {@code 1/8} s over one second, each pose shifted right so they do not
+ * overlap.
+ *
+ * <p>Usage: {@code java -cp dist/swim-optimize.jar org.swim2d.optimize.report.StrokePlots <character>
+ * [<experiment>] <params.csv> <out-folder> [seconds]}.
+ */
+public final class StrokePlots {
+  private static final int WIDTH = 900;
+  private static final int HEIGHT = 480;
+  /** Distance between the poses of the film strip, m (longer than the body). */
+  private static final double SPREAD = 2.5;
+
+  private StrokePlots() {}
+
+  public static void main(String[] args) {
+    if (args.length < 3 || args.length > 5) {
+      System.err.println("usage: StrokePlots <character> [<experiment>] <params.csv> <out-folder> [seconds]");
+      System.exit(2);
+    }
+    CharacterSpec c = CharacterLibrary.locate().load(args[0]);
+    int i = 1;
+    ExperimentSpec x = c.experiment(ExperimentSpec.DEFAULT);
+    if (!args[i].endsWith(".csv")) {
+      x = c.experiment(args[i++]);
+    }
+    Path params = Paths.get(args[i++]);
+    Path out = Paths.get(args[i++]);
+    double seconds = i < args.length ? Double.parseDouble(args[i]) : 10;
+    double[] p = ParameterFile.read(params, c.layout()).toArray();
+    String name = c.id() + (x.isDefault() ? "" : "_" + x.name());
+    try {
+      Files.createDirectories(out);
+      write(xTrace(c, x, p, seconds, name), out.resolve(name + "-x.png"));
+      write(joints(c, x, p, seconds, name), out.resolve(name + "-joints.png"));
+      write(filmStrip(c, x, p, seconds, name), out.resolve(name + "-stroke.png"));
+    } catch (IOException e) {
+      throw new UncheckedIOException(e);
+    }
+    System.out.println("wrote " + out.resolve(name + "-{x,joints,stroke}.png"));
+  }
+
+  private static void write(XYChart chart, Path file) throws IOException {
+    Files.write(file, BitmapEncoder.getBitmapBytes(chart, BitmapEncoder.BitmapFormat.PNG));
+  }
+
+  /** Samples of the root after every step. */
+  private static final class Trace implements StepObserver {
+    final List<double[]> rows = new ArrayList<>();
+
+    @Override
+    public void afterStep(Episode e) {
+      Swimmer s = e.swimmer();
+      Body r = s.root();
+      double surface = e.world().fluid().params().surfaceHeight();
+      double[] row = new double[3 + s.jointCount()];
+      row[0] = e.time();
+      row[1] = r.getPosition().x - s.startX();
+      row[2] = surface - r.getPosition().y;
+      for (int j = 0; j < s.jointCount(); j++) {
+        row[3 + j] = s.joint(j).getJointAngle();
+      }
+      rows.add(row);
+    }
+
+    double[] column(int k) {
+      return rows.stream().mapToDouble(r -> r[k]).toArray();
+    }
+  }
+
+  private static Trace trace(CharacterSpec c, ExperimentSpec x, double[] p, double seconds, FluidParams fluid) {
+    Trace t = new Trace();
+    new Evaluator(c, x, EpisodeSettings.defaults().withFluid(fluid)).evaluate(p, seconds, List.of(t));
+    return t;
+  }
+
+  static XYChart xTrace(CharacterSpec c, ExperimentSpec x, double[] p, double seconds, String name) {
+    XYChart chart = new XYChartBuilder().width(WIDTH).height(HEIGHT).title(name + ": torso x(t)")
+        .xAxisTitle("time (s)").yAxisTitle("x (m)").build();
+    chart.getStyler().setLegendPosition(Styler.LegendPosition.InsideNW).setMarkerSize(0).setAntiAlias(true);
+    FluidParams w = FluidParams.water();
+    Object[][] fluids = {
+      {"water (density 1.1, drag 0.7)", w},
+      {"density x0.8", w.withDensity(w.density() * 0.8)},
+      {"density x1.2", w.withDensity(w.density() * 1.2)},
+      {"drag x0.8", w.withDragCoefficient(w.dragCoefficient() * 0.8)},
+      {"drag x1.2", w.withDragCoefficient(w.dragCoefficient() * 1.2)},
+    };
+    for (Object[] f : fluids) {
+      Trace t = trace(c, x, p, seconds, (FluidParams) f[1]);
+      XYSeries s = chart.addSeries((String) f[0], t.column(0), t.column(1));
+      s.setMarker(SeriesMarkers.NONE);
+    }
+    double[] line = {0, seconds};
+    chart.addSeries("0.5 m/s", line, new double[] {0, 0.5 * seconds}).setMarker(SeriesMarkers.NONE)
+        .setLineStyle(org.knowm.xchart.style.lines.SeriesLines.DASH_DASH);
+    return chart;
+  }
+
+  static XYChart joints(CharacterSpec c, ExperimentSpec x, double[] p, double seconds, String name) {
+    Trace t = trace(c, x, p, seconds, FluidParams.water());
+    XYChart chart = new XYChartBuilder().width(WIDTH).height(HEIGHT)
+        .title(name + ": joint angles, last 2 s (shoulders mod 2 pi)").xAxisTitle("time (s)")
+        .yAxisTitle("angle (rad)").build();
+    chart.getStyler().setLegendPosition(Styler.LegendPosition.OutsideE).setMarkerSize(0).setAntiAlias(true);
+    int from = (int) Math.max(0, t.rows.size() - Math.round(2 / (t.rows.get(0)[0])));
+    double[] time = java.util.Arrays.copyOfRange(t.column(0), from, t.rows.size());
+    List<String> driven = c.controllers().stream().map(k -> k.joint()).toList();
+    for (int j = 0; j < c.joints().size(); j++) {
+      String joint = c.joints().get(j).name();
+      if (!driven.contains(joint)) {
+        continue;
+      }
+      double[] q = java.util.Arrays.copyOfRange(t.column(3 + j), from, t.rows.size());
+      if (c.joints().get(j).lower() == null) { // a revolving joint: show it in (-2 pi, 0]
+        for (int k = 0; k < q.length; k++) {
+          q[k] = -org.swim2d.control.Angles.reduce(-q[k]);
+        }
+      }
+      chart.addSeries(joint, time, q).setMarker(SeriesMarkers.NONE);
+    }
+    return chart;
+  }
+
+  static XYChart filmStrip(CharacterSpec c, ExperimentSpec x, double[] p, double seconds, String name) {
+    int frames = 8;
+    double start = Math.max(0, seconds - 1);
+    Episode e = new Evaluator(c, x, EpisodeSettings.defaults()).newEpisode(p);
+    XYChart chart = new XYChartBuilder().width(WIDTH + 500).height(HEIGHT - 80)
+        .title(name + ": one second of the stroke, a pose every 1/8 s (left to right; water line at y = 0)")
+        .xAxisTitle("x (m), poses spread " + SPREAD + " m apart").yAxisTitle("y (m)").build();
+    chart.getStyler().setLegendVisible(false).setMarkerSize(0).setAntiAlias(true);
+    e.run(Episode.stepsFor(start, e.dt()));
+    double surface = e.world().fluid().params().surfaceHeight();
+    long per = Episode.stepsFor(1.0 / frames, e.dt());
+    int n = 0;
+    for (int f = 0; f < frames; f++) {
+      Swimmer s = e.swimmer();
+      double shift = f * SPREAD - s.root().getPosition().x;
+      for (int b = 0; b < s.bodyCount(); b++) {
+        Body body = s.body(b);
+        if (body.getFixtureList().getShape().getType() != ShapeType.POLYGON) {
+          continue;
+        }
+        PolygonShape poly = (PolygonShape) body.getFixtureList().getShape();
+        int v = poly.getVertexCount();
+        double[] px = new double[v + 1];
+        double[] py = new double[v + 1];
+        for (int k = 0; k <= v; k++) {
+          Vec2 w = body.getWorldPoint(poly.getVertex(k % v));
+          px[k] = w.x + shift;
+          py[k] = w.y - surface;
+        }
+        XYSeries series = chart.addSeries("p" + (n++), px, py);
+        series.setMarker(SeriesMarkers.NONE);
+        series.setLineStyle(org.knowm.xchart.style.lines.SeriesLines.SOLID);
+        series.setLineColor(bodyColor(c, b));
+      }
+      e.run(per);
+    }
+    double[] wx = {-SPREAD, frames * SPREAD};
+    chart.addSeries("water", wx, new double[] {0, 0}).setMarker(SeriesMarkers.NONE)
+        .setLineColor(new java.awt.Color(60, 120, 220));
+    return chart;
+  }
+
+  private static java.awt.Color bodyColor(CharacterSpec c, int b) {
+    String hex = c.bodies().get(b).color();
+    return hex == null ? java.awt.Color.DARK_GRAY : java.awt.Color.decode(hex);
+  }
+}
