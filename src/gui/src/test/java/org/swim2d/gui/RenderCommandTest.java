@@ -12,6 +12,7 @@ import javax.imageio.stream.ImageInputStream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.swim2d.gui.render.RenderCommand;
+import org.swim2d.gui.view.Palette;
 
 /** The headless render: a GIF that reads back with the expected frame count and size, and a PNG strip. */
 class RenderCommandTest {
@@ -22,7 +23,7 @@ class RenderCommandTest {
     Path params = TestFiles.params(dir, "tadpole", "default", 11);
     Path gif = dir.resolve("out/tadpole.gif");
     int status = RenderCommand.run("tadpole", params.toString(), "--out", gif.toString(), "--seconds", "1.5",
-        "--width", "320", "--height", "180", "--fps", "10");
+        "--width", "320", "--height", "180", "--fps", "10", "--no-hud");
     assertEquals(0, status);
     assertEquals(16, RenderCommand.gifFrames(1.5, 10));
     try (ImageInputStream in = ImageIO.createImageInputStream(gif.toFile())) {
@@ -33,9 +34,33 @@ class RenderCommandTest {
         BufferedImage frame = reader.read(i);
         assertEquals(320, frame.getWidth());
         assertEquals(180, frame.getHeight());
+        // The frames carry the view's own palette: sky and water come back exact.
+        int sky = Palette.SKY.getRGB() & 0xFFFFFF;
+        java.awt.Color w = Palette.WATER;
+        double a = w.getAlpha() / 255.0;
+        int water = mix(w.getRed(), Palette.SKY.getRed(), a) << 16 | mix(w.getGreen(), Palette.SKY.getGreen(), a) << 8
+            | mix(w.getBlue(), Palette.SKY.getBlue(), a);
+        assertTrue(count(frame, sky) > 320 * 180 / 20, "sky pixels in frame " + i);
+        assertTrue(count(frame, water) > 320 * 180 / 20, "water pixels in frame " + i);
       }
       reader.dispose();
     }
+  }
+
+  private static int mix(int f, int b, double a) {
+    return (int) Math.round(f * a + b * (1 - a));
+  }
+
+  private static int count(BufferedImage img, int rgb) {
+    int n = 0;
+    for (int y = 0; y < img.getHeight(); y++) {
+      for (int x = 0; x < img.getWidth(); x++) {
+        if ((img.getRGB(x, y) & 0xFFFFFF) == rgb) {
+          n++;
+        }
+      }
+    }
+    return n;
   }
 
   @Test

@@ -60,9 +60,9 @@ public final class GifPalette {
     }
     model = new IndexColorModel(8, 256, rs, gs, bs);
     for (int key = 0; key < lookup.length; key++) {
-      int r = ((key >> 10) & 31) * 255 / 31;
-      int g = ((key >> 5) & 31) * 255 / 31;
-      int b = (key & 31) * 255 / 31;
+      int r = (((key >> 10) & 31) << 3) + 4; // the centre of the 8-wide bucket
+      int g = (((key >> 5) & 31) << 3) + 4;
+      int b = ((key & 31) << 3) + 4;
       int best = 0;
       int bestD = Integer.MAX_VALUE;
       for (int i = 0; i < 256; i++) {

@@ -49,6 +49,22 @@ public final class GifSequenceWriter implements Closeable {
     gce.setAttribute("transparentColorFlag", "FALSE");
     gce.setAttribute("delayTime", Integer.toString(delayCentiseconds));
     gce.setAttribute("transparentColorIndex", "0");
+    // The frame's own palette, explicitly: without it the JDK writer leaves a default global table in charge.
+    IIOMetadataNode table = child(root, "LocalColorTable");
+    while (table.getLength() > 0) {
+      table.removeChild(table.getFirstChild());
+    }
+    java.awt.image.IndexColorModel cm = (java.awt.image.IndexColorModel) indexed.getColorModel();
+    table.setAttribute("sizeOfLocalColorTable", Integer.toString(cm.getMapSize()));
+    table.setAttribute("sortFlag", "FALSE");
+    for (int i = 0; i < cm.getMapSize(); i++) {
+      IIOMetadataNode entry = new IIOMetadataNode("ColorTableEntry");
+      entry.setAttribute("index", Integer.toString(i));
+      entry.setAttribute("red", Integer.toString(cm.getRed(i)));
+      entry.setAttribute("green", Integer.toString(cm.getGreen(i)));
+      entry.setAttribute("blue", Integer.toString(cm.getBlue(i)));
+      table.appendChild(entry);
+    }
     if (frames == 0) {
       IIOMetadataNode apps = child(root, "ApplicationExtensions");
       IIOMetadataNode app = new IIOMetadataNode("ApplicationExtension");

@@ -47,6 +47,8 @@ public final class SwimFrame extends JFrame {
     timer = new Timer(15, e -> frame());
     timer.setCoalesce(true);
     pack();
+    java.awt.Rectangle screen = getGraphicsConfiguration().getBounds();
+    setSize(Math.min(getWidth(), screen.width), Math.min(getHeight(), screen.height - 40));
     setLocationByPlatform(true);
   }
 
