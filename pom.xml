@@ -18,6 +18,7 @@
     <module>src/optimize</module>
     <module>src/gui</module>
     <module>src/bench</module>
+    <module>src/report</module>
   </modules>
 
   <properties>

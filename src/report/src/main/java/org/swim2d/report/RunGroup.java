@@ -1,0 +1,82 @@
+package org.swim2d.report;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.function.ToDoubleFunction;
+import java.util.stream.Stream;
+
+/**
+ * All seeds of one experiment: the folder {@code <character>_<experiment>[.legacy-<switches>]/} holding one
+ * {@code seed<S>/} run folder per seed.
+ *
+ * @param character character id
+ * @param experiment experiment name ({@code default} for the default one)
+ * @param legacy legacy switches, empty for none
+ * @param runs by seed
+ */
+public record RunGroup(String character, String experiment, String legacy, List<SeedRun> runs) {
+  public RunGroup {
+    runs = runs.stream().sorted(Comparator.comparingInt(SeedRun::seed)).toList();
+    if (runs.isEmpty()) {
+      throw new IllegalArgumentException(character + "_" + experiment + ": no seed runs");
+    }
+  }
+
+  /** Reads a group folder. */
+  public static RunGroup read(Path dir) throws IOException {
+    String name = dir.getFileName().toString();
+    String legacy = "";
+    int l = name.indexOf(".legacy-");
+    if (l >= 0) {
+      legacy = name.substring(l + ".legacy-".length());
+      name = name.substring(0, l);
+    }
+    int u = name.lastIndexOf('_');
+    if (u <= 0) {
+      throw new IOException(dir + ": a group folder is named <character>_<experiment>[.legacy-<switches>]");
+    }
+    List<SeedRun> runs = new ArrayList<>();
+    try (Stream<Path> s = Files.list(dir)) {
+      for (Path p : s.filter(Files::isDirectory).filter(p -> p.getFileName().toString().matches("seed\\d+"))
+          .toList()) {
+        runs.add(SeedRun.read(p));
+      }
+    }
+    return new RunGroup(name.substring(0, u), name.substring(u + 1), legacy, runs);
+  }
+
+  /** Every group folder under {@code root}, by name. */
+  public static List<RunGroup> readAll(Path root) throws IOException {
+    List<RunGroup> groups = new ArrayList<>();
+    try (Stream<Path> s = Files.list(root)) {
+      for (Path p : s.filter(Files::isDirectory).sorted().toList()) {
+        groups.add(read(p));
+      }
+    }
+    return groups;
+  }
+
+  /** {@code tadpole_highIters}, {@code humanFlyRefTraj_default.legacy-reaction-torque}. */
+  public String key() {
+    return character + "_" + experiment + (legacy.isEmpty() ? "" : ".legacy-" + legacy);
+  }
+
+  /** The run with the lowest replayed cost, ties to the lower seed. */
+  public SeedRun best() {
+    return runs.stream().min(Comparator.comparingDouble((SeedRun r) -> r.evaluation().cost())
+        .thenComparingInt(SeedRun::seed)).orElseThrow();
+  }
+
+  /** Median and range over the seeds of one number of the replay. */
+  public Summary summary(ToDoubleFunction<Evaluation> what) {
+    return Summary.of(runs.stream().map(r -> what.applyAsDouble(r.evaluation())).toList());
+  }
+
+  public List<Integer> seeds() {
+    return runs.stream().map(SeedRun::seed).toList();
+  }
+}
