@@ -16,7 +16,7 @@ public final class Numbers {
     }
     double a = Math.abs(v);
     if (a >= 1e5 || a < 1e-3) {
-      return String.format(Locale.ROOT, "%.3g", v).replace("e+0", "e+").replace("e-0", "e-");
+      return String.format(Locale.ROOT, "%.2e", v).replaceAll("e([+-])0*(\\d)", "e$1$2");
     }
     if (a >= 1000) {
       return String.format(Locale.ROOT, "%.0f", v);
