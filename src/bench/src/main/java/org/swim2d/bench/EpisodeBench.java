@@ -1,6 +1,5 @@
 package org.swim2d.bench;
 
-import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
@@ -48,13 +47,4 @@ public class EpisodeBench {
     return fixture.bare().run(fixture.steps());
   }
 
-  @Benchmark
-  public EpisodeResult episodeBuild() {
-    return fixture.evaluator().evaluate(fixture.params(), 0, List.of());
-  }
-
-  @Benchmark
-  public BareWorld bareBuild() {
-    return fixture.bare();
-  }
 }

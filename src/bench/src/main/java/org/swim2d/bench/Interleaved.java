@@ -19,12 +19,13 @@ import java.util.function.DoubleSupplier;
  *       freely: there is no fluid);
  *   <li>{@code bareQuiet}: the same on swim2d's {@code QuietBroadPhase}, as the episode's world is;
  *   <li>{@code replay}: stock JBox2D moving the same bodies along the episode's own trajectory ({@link Replay});
+ *   <li>{@code replayQuiet}: the same on the quiet broad phase: JBox2D's share of the episode itself;
  *   <li>{@code fluid}: {@code FluidController.apply()} as many times, on 20 states spread over the episode;
  *   <li>{@code control}: {@code Swimmer.actuate(t)} as many times, on the same states.
  * </ul>
  *
  * <p>Usage: {@code Interleaved [seconds-per-case] [case...]}; output lines {@code RESULT case variant median_ms
- * p10_ms p90_ms n} and {@code RATIO case episode/bare episode/bareQuiet episode/replay rounds}.
+ * p10_ms p90_ms n} and {@code RATIO case episode/bare episode/bareQuiet episode/replayQuiet rounds}.
  */
 public final class Interleaved {
   private static volatile double sink;
@@ -50,15 +51,17 @@ public final class Interleaved {
     Snapshots snaps = new Snapshots(f, 20);
     int steps = f.steps();
     Replay replay = Replay.record(f, false);
-    if (!replay.matches()) {
+    Replay replayQuiet = Replay.record(f, true);
+    if (!replay.matches() || !replayQuiet.matches()) {
       throw new IllegalStateException(c.id + ": the replay does not reproduce the episode");
     }
-    String[] names = {"episode", "bare", "bareQuiet", "replay", "fluid", "control"};
+    String[] names = {"episode", "bare", "bareQuiet", "replay", "replayQuiet", "fluid", "control"};
     DoubleSupplier[] variants = {
         () -> f.evaluator().evaluate(f.params()).cost(),
         () -> f.bare().run(steps),
         () -> f.bareQuiet().run(steps),
         () -> replay.run(),
+        () -> replayQuiet.run(),
         () -> {
           double s = 0;
           for (int i = 0; i < steps; i++) {
@@ -90,7 +93,7 @@ public final class Interleaved {
       }
       double ep = median(perVariant[0]);
       roundRatios.add(new double[] {ep / median(perVariant[1]), ep / median(perVariant[2]),
-          ep / median(perVariant[3])});
+          ep / median(perVariant[4])});
     });
     for (int v = 0; v < variants.length; v++) {
       double[] s = samples.get(v).stream().mapToDouble(Double::doubleValue).toArray();

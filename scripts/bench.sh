@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# Performance benchmarks (issue 7, docs/performance.md). Not a test: nothing here fails on a slow machine.
+#
+#   1. episode vs bare JBox2D vs fluid alone, per character, interleaved in one warm JVM (Interleaved), and the
+#      same benchmarks under JMH with the GC profiler (allocation per step); one table (BenchReport);
+#   2. end to end, as whole commands: tadpole highIters, 300 human iterations, 4 restarts on 1 vs 2 threads, and
+#      the optimizer's overhead (time outside episodes);
+#   3. the outside check: evaluate tadpole params/tadpole.csv --seconds 3601 minus --seconds 1801, each in a fresh
+#      JVM, against bare JBox2D timed the same way.
+#
+# Usage, from anywhere:  scripts/bench.sh [--no-build] [--skip-e2e]
+# Environment: BENCH_OUT (output folder, default runs/bench-<time>), INTERLEAVED_SECONDS (per character, default
+# 12), SWIM2D_ORIGINAL_PARAMS (the original's parameter files, for the human; default ../shared/data/original-params).
+# Takes about 5 minutes on 2 cores. Everything it measures is also written to the output folder.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build=1
+e2e=1
+for a in "$@"; do
+  case "$a" in
+    --no-build) build=0 ;;
+    --skip-e2e) e2e=0 ;;
+    *) echo "usage: scripts/bench.sh [--no-build] [--skip-e2e]" >&2; exit 2 ;;
+  esac
+done
+
+out=${BENCH_OUT:-runs/bench-$(date +%Y%m%d-%H%M%S)}
+mkdir -p "$out"
+jar=src/bench/target/benchmarks.jar
+opt=dist/swim-optimize.jar
+orig=${SWIM2D_ORIGINAL_PARAMS:-../shared/data/original-params}
+props=(-Dswim2d.originalParams="$orig")
+
+if [ "$build" = 1 ] || [ ! -f "$jar" ]; then
+  echo "building (mvn -B -q -DskipTests package) ..." >&2
+  # Another build in the same tree can clash on target/ folders: wait and retry once.
+  mvn -B -q -DskipTests package >"$out/build.log" 2>&1 || { sleep 30; mvn -B -q -DskipTests package >"$out/build.log" 2>&1; }
+fi
+
+median() { sort -g | awk '{v[NR]=$1} END {if (NR==0) print "nan"; else if (NR%2) print v[(NR+1)/2]; else print (v[NR/2]+v[NR/2+1])/2}'; }
+now() { date +%s%N; }
+secs() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.3f", (b-a)/1e9}'; }
+
+{
+  echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), load $(cut -d' ' -f1-3 /proc/loadavg)"
+  java -version 2>&1 | head -1
+} | tee "$out/machine.txt" >&2
+
+echo "1/3 interleaved episode / bare / fluid (${INTERLEAVED_SECONDS:-12} s per character) ..." >&2
+java "${props[@]}" -cp "$jar" org.swim2d.bench.Interleaved "${INTERLEAVED_SECONDS:-12}" >"$out/interleaved.txt" 2>"$out/interleaved.log"
+echo "    JMH with -prof gc ..." >&2
+java "${props[@]}" -jar "$jar" 'org.swim2d.bench.(EpisodeBench|StepPartsBench|SteadyStepBench)' -f 1 -wi 2 -w 1 -i 3 -r 1 \
+  -jvmArgs "-Dswim2d.originalParams=$orig" -prof gc -rf json -rff "$out/jmh.json" >"$out/jmh.log" 2>&1
+
+echo
+java -cp "$jar" org.swim2d.bench.BenchReport "$out/interleaved.txt" "$out/jmh.json" | tee "$out/table.md"
+echo
+
+ep_ms() { awk -F'\t' -v c="$1" '$1=="RESULT" && $2==c && $3=="episode" {print $4}' "$out/interleaved.txt"; }
+
+if [ "$e2e" = 0 ]; then
+  echo "end to end: skipped (--skip-e2e)"
+  exit 0
+fi
+if [ ! -f "$opt" ]; then
+  echo "end to end: pending ($opt not built)"
+  exit 0
+fi
+
+# A whole command: wall (date), user + sys (GNU time); prints "wall cpu".
+timed() {
+  local log=$1
+  shift
+  local t0 t1
+  t0=$(now)
+  /usr/bin/time -f "%U %S" -o "$out/time.tmp" "$@" >"$log" 2>&1
+  t1=$(now)
+  echo "$(secs "$t0" "$t1") $(awk '{printf "%.2f", $1 + $2}' "$out/time.tmp")"
+}
+evals() { grep -m1 '"evaluations"' "$1/run.json" | tr -dc '0-9'; }
+
+echo "2/3 end to end (whole commands: JVM start, JIT warm-up and the run folder's files included) ..." >&2
+echo "| command | evaluations | wall s | CPU s | episodes (evals x median episode) s | outside episodes |"
+echo "|---|---|---|---|---|---|"
+run_e2e() {
+  local name=$1 case=$2
+  shift 2
+  local dir="$out/e2e-$name"
+  read -r wall cpu < <(timed "$dir.log" java -jar "$opt" "$@" --quiet --out "$dir")
+  local n
+  n=$(evals "$dir")
+  local ms
+  ms=$(ep_ms "$case")
+  awk -v c="swim-optimize $*" -v n="$n" -v w="$wall" -v u="$cpu" -v ms="$ms" 'BEGIN {
+    e = n * ms / 1000; printf "| `%s` | %d | %.2f | %.2f | %.2f | %.1f %% |\n", c, n, w, u, e, 100 * (1 - e / w) }'
+  echo "$wall" >"$dir.wall"
+}
+run_e2e tadpole-highIters tadpole tadpole highIters
+run_e2e human-300 humanFlyRefTraj humanFlyRefTraj --iterations 300
+run_e2e restarts4-t1 tadpole tadpole highIters --restarts 4 --threads 1
+run_e2e restarts4-t2 tadpole tadpole highIters --restarts 4 --threads 2
+echo
+awk -v a="$(cat "$out/e2e-restarts4-t1.wall")" -v b="$(cat "$out/e2e-restarts4-t2.wall")" \
+  'BEGIN {printf "restart scaling 1 -> 2 threads (tadpole highIters --restarts 4): %.2f s / %.2f s = %.2fx\n", a, b, a / b}'
+
+echo "    optimizer overhead in one JVM (CmaesSearch timing its objective) ..." >&2
+java -cp "$jar" org.swim2d.bench.OverheadProbe tadpole highIters >"$out/overhead.txt" 2>&1
+java -cp "$jar" org.swim2d.bench.OverheadProbe humanFlyRefTraj - 300 >>"$out/overhead.txt" 2>&1
+awk -F'\t' '$1=="OVERHEAD" {printf "optimizer overhead, %s %s (%s JVM): %d evaluations, %.2f s, %.2f s in episodes -> %.2f %% outside\n",
+  $2, $3, $4, $5, $6, $7, 100 * $8}' "$out/overhead.txt"
+echo
+
+echo "3/3 outside check: evaluate --seconds 3601 minus --seconds 1801, fresh JVMs, 3 rounds ..." >&2
+for round in 1 2 3; do
+  for s in 3601 1801; do
+    t0=$(now); java -jar "$opt" evaluate tadpole params/tadpole.csv --seconds "$s" >"$out/outside-eval-$s.log" 2>&1; t1=$(now)
+    secs "$t0" "$t1" >>"$out/outside-eval-$s.txt"; echo >>"$out/outside-eval-$s.txt"
+    t0=$(now); java "${props[@]}" -cp "$jar" org.swim2d.bench.BareSteps tadpole "$s" >"$out/outside-bare-$s.log" 2>&1; t1=$(now)
+    secs "$t0" "$t1" >>"$out/outside-bare-$s.txt"; echo >>"$out/outside-bare-$s.txt"
+  done
+done
+e1=$(grep . "$out/outside-eval-3601.txt" | median); e0=$(grep . "$out/outside-eval-1801.txt" | median)
+b1=$(grep . "$out/outside-bare-3601.txt" | median); b0=$(grep . "$out/outside-bare-1801.txt" | median)
+awk -v e1="$e1" -v e0="$e0" -v b1="$b1" -v b0="$b0" 'BEGIN {
+  steps = 108000
+  printf "evaluate tadpole: %.2f s (3601 s) - %.2f s (1801 s) = %.2f s for 1800 s = %d steps: %.2f us/step\n", e1, e0, e1 - e0, steps, (e1 - e0) / steps * 1e6
+  printf "bare JBox2D:      %.2f s (3601 s) - %.2f s (1801 s) = %.2f s: %.2f us/step\n", b1, b0, b1 - b0, (b1 - b0) / steps * 1e6
+  printf "outside ratio evaluate / bare: %.2f (medians of 3 rounds)\n", (e1 - e0) / (b1 - b0) }'
+echo "(all output in $out)"
