@@ -125,12 +125,9 @@ public final class RenderCommand implements Callable<Integer> {
   private int renderGif(LoadedScene loaded, EpisodeSettings settings, double t, int h, String title)
       throws IOException {
     Simulation sim = new Simulation(loaded, settings);
-    Camera cam = fitCamera(loaded, settings, t, width, h);
-    boolean follow = cam == null;
-    if (follow) {
-      cam = new Camera(new CameraHint(0, settings.fluid().surfaceHeight(), 100.0 * width / 700));
-      cam.setViewport(width, h);
-    }
+    Framing framing = Framing.of(loaded, settings, t, width, h);
+    Camera cam = framing.camera();
+    boolean follow = framing.follow();
     DrawOptions opt = new DrawOptions();
     opt.hud = !noHud;
     FrameRenderer renderer = new FrameRenderer();
@@ -150,12 +147,9 @@ public final class RenderCommand implements Callable<Integer> {
 
   private int renderStrip(LoadedScene loaded, EpisodeSettings settings, double t, int h) throws IOException {
     Simulation sim = new Simulation(loaded, settings);
-    Camera cam = fitCamera(loaded, settings, t, width, h);
-    boolean follow = cam == null;
-    if (follow) {
-      cam = new Camera(new CameraHint(0, settings.fluid().surfaceHeight(), 100.0 * width / 700));
-      cam.setViewport(width, h);
-    }
+    Framing framing = Framing.of(loaded, settings, t, width, h);
+    Camera cam = framing.camera();
+    boolean follow = framing.follow();
     DrawOptions opt = new DrawOptions();
     opt.hud = false;
     FrameRenderer renderer = new FrameRenderer();
@@ -188,43 +182,5 @@ public final class RenderCommand implements Callable<Integer> {
     while (sim.episode().steps() < target && sim.step()) {
       // stepping
     }
-  }
-
-  /**
-   * A fixed camera that keeps every body in view for the whole episode (found by a dry run), or null if that
-   * would be smaller than 40 px per metre (then the camera follows the character).
-   */
-  private static Camera fitCamera(LoadedScene loaded, EpisodeSettings settings, double t, int w, int h) {
-    Simulation dry = new Simulation(loaded, settings);
-    double minX = Double.POSITIVE_INFINITY;
-    double maxX = Double.NEGATIVE_INFINITY;
-    double minY = Double.POSITIVE_INFINITY;
-    double maxY = Double.NEGATIVE_INFINITY;
-    long steps = Episode.stepsFor(t, dry.episode().dt());
-    for (long k = 0; k <= steps; k++) {
-      var swimmer = dry.episode().swimmer();
-      for (int b = 0; b < swimmer.bodyCount(); b++) {
-        var p = swimmer.body(b).getPosition();
-        minX = Math.min(minX, p.x);
-        maxX = Math.max(maxX, p.x);
-        minY = Math.min(minY, p.y);
-        maxY = Math.max(maxY, p.y);
-      }
-      if (k < steps && !dry.step()) {
-        break;
-      }
-    }
-    double margin = 1.0;
-    double surface = settings.fluid().surfaceHeight();
-    minY = Math.min(minY, surface - 0.5);
-    maxY = Math.max(maxY, surface + 0.5);
-    double scale = Math.min(w / (maxX - minX + 2 * margin), h / (maxY - minY + 2 * margin));
-    scale = Math.min(scale, 160);
-    if (!(scale >= 40)) {
-      return null;
-    }
-    Camera cam = new Camera(new CameraHint((minX + maxX) / 2, (minY + maxY) / 2, scale));
-    cam.setViewport(w, h);
-    return cam;
   }
 }
