@@ -97,6 +97,16 @@ public final class OptimizePanel extends Section {
     return job;
   }
 
+  /** Picks the experiment to optimize (as the drop-down does). */
+  public void setExperiment(String name) {
+    experiments.setSelectedItem(name);
+  }
+
+  /** The progress line under the buttons. */
+  public String statusText() {
+    return status.getText();
+  }
+
   private void sceneChanged() {
     if (replayScene != null && !app.scene().equals(replayScene) && job != null && job.running()) {
       replay.setSelected(false); // the user picked another scene: leave it alone
