@@ -20,8 +20,8 @@ class CharacterFilesTest {
   @Test
   void everyOriginalIdAndTheNewCreatureIsShipped() {
     assertEquals(
-        List.of("fish", "humanCrawl", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly", "humanFlyRefTraj", "paddle",
-            "tadpole"),
+        List.of("fish", "humanCrawl", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly", "humanFlyPolyTraj",
+            "humanFlyRefTraj", "humanFlyTimePhase", "paddle", "tadpole", "tadpoleGaussMotor", "tadpoleSineMotor"),
         TestCharacters.library().ids());
   }
 
