@@ -116,6 +116,14 @@ public final class Episode {
     world.setSettings(s);
   }
 
+  /**
+   * Ends the episode and lets the next one built on this thread reuse its JBox2D world ({@link
+   * SwimWorld#release}); call it once every result has been read from the bodies. Stepping afterwards throws.
+   */
+  public void release() {
+    world.release();
+  }
+
   public EpisodeSettings settings() {
     return settings;
   }

@@ -7,7 +7,6 @@ import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
 import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
-import org.jbox2d.pooling.normal.DefaultWorldPool;
 
 /**
  * A JBox2D world with the fluid and a fixed-step clock, stepped in the original's order (original-facts
@@ -34,21 +33,40 @@ public final class SwimWorld {
   private WorldSettings settings;
   private long steps;
   private double time;
+  private boolean released;
 
   public SwimWorld(WorldSettings settings, FluidParams fluid) {
     this.settings = Objects.requireNonNull(settings, "settings");
     // The stock DynamicTree would re-insert, query and sort every fixture every step only to have the contact
     // filter discard each pair; nothing here collides, so the quiet broad phase skips that (same simulation).
-    QuietBroadPhase broadPhase = new QuietBroadPhase();
-    this.world = new World(new Vec2(0, (float) settings.gravityY()),
-        new DefaultWorldPool(World.WORLD_POOL_SIZE, World.WORLD_POOL_CONTAINER_SIZE), broadPhase);
-    broadPhase.attach(world);
+    // The World is the one this thread released last, if any, renewed to the state of a new one (RecycledWorld).
+    this.world = RecycledWorld.obtain(new Vec2(0, (float) settings.gravityY()));
     this.fluid = new FluidController(Objects.requireNonNull(fluid, "fluid"));
     setSettings(settings);
   }
 
   public World world() {
+    checkLive();
     return world;
+  }
+
+  /**
+   * Ends this world: destroys its bodies and joints and lets the next SwimWorld built on this thread reuse the
+   * JBox2D World (it starts exactly as a new one would). Call it when done with every body, joint and result
+   * of this world; afterwards this object may not be used. Optional: a world never released is simply
+   * collected.
+   */
+  public void release() {
+    if (!released) {
+      released = true;
+      RecycledWorld.park(world);
+    }
+  }
+
+  private void checkLive() {
+    if (released) {
+      throw new IllegalStateException("this SwimWorld was released");
+    }
   }
 
   public FluidController fluid() {
@@ -91,6 +109,7 @@ public final class SwimWorld {
    * @param density areal density, kg/m^2 (mass = area x density)
    */
   public Body createBody(BodyDef def, Shape shape, float density, boolean inFluid) {
+    checkLive();
     Body body = world.createBody(Objects.requireNonNull(def, "def"));
     FixtureDef fixture = new FixtureDef();
     fixture.shape = Objects.requireNonNull(shape, "shape");
@@ -109,6 +128,7 @@ public final class SwimWorld {
 
   /** Step 1 of a step: buoyancy, drag and lift on every body in the fluid. */
   public void applyFluidForces() {
+    checkLive();
     fluid.apply();
   }
 
@@ -117,6 +137,7 @@ public final class SwimWorld {
    * original's GUI does every frame) and advances the world by dt with the settings' iterations.
    */
   public void stepWorld() {
+    checkLive();
     WorldSettings s = settings;
     world.setAllowSleep(s.allowSleep());
     world.setWarmStarting(s.warmStarting());

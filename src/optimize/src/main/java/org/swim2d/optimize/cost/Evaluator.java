@@ -52,8 +52,13 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
     SwimStatistics stats = new SwimStatistics();
     e.observe(cost).observe(stats);
     extra.forEach(e::observe);
-    e.run(Episode.stepsFor(seconds, e.dt()));
-    EpisodeResult main = result(e, cost, stats);
+    EpisodeResult main;
+    try {
+      e.run(Episode.stepsFor(seconds, e.dt()));
+      main = result(e, cost, stats);
+    } finally {
+      e.release(); // the next evaluation on this thread reuses the world (a new JBox2D World costs ~0.8 MB)
+    }
     List<ExperimentSpec.FluidVariant> variants = experiment.fluidVariants();
     if (variants.isEmpty()) {
       return main;
