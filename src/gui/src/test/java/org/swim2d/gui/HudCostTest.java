@@ -86,4 +86,33 @@ class HudCostTest {
     assertTrue(app.simulation().hud().pristine(), "a reset with the default fluid is the evaluator's again");
     assertEquals(0, app.simulation().episode().steps());
   }
+
+  /** A run made with other flags replays with them (from run.json, or from the file's comments alone). */
+  @org.junit.jupiter.api.Test
+  void aRunWithOtherFlagsReplaysWithThem() throws Exception {
+    Path run = dir.resolve("runs/tadpole_lowIters-flags");
+    TestFiles.Run made = TestFiles.swimOptimize("tadpole", "lowIters", "--out", run.toString(), "--quiet",
+        "--threads", "1", "--density", "1.3", "--drag", "0.9", "--legacy", "pd-sign,energy-sum");
+    assertEquals(0, made.status(), made.err());
+    Path alone = dir.resolve("tadpole_lowIters_flags.csv");
+    java.nio.file.Files.copy(run.resolve("params.csv"), alone);
+    for (Path file : new Path[] {run.resolve("params.csv"), alone}) {
+      TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "tadpole", "lowIters", file.toString(), "--json",
+          "--density", "1.3", "--drag", "0.9", "--legacy", "pd-sign,energy-sum");
+      assertEquals(0, cli.status(), cli.err());
+      double expected = new ObjectMapper().readTree(cli.out()).get("cost").asDouble();
+      SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
+      assertTrue(app.openParameters(file), app.lastError());
+      assertEquals(1.3, app.fluid().density(), 0.0, file.toString());
+      assertEquals(0.9, app.fluid().dragCoefficient(), 0.0);
+      assertEquals(org.swim2d.control.Legacy.parse("pd-sign,energy-sum"), app.settings().legacy());
+      app.setPaused(true);
+      for (int k = 0; k < 600; k++) {
+        app.stepOnce();
+      }
+      HudState hud = app.simulation().hud();
+      assertTrue(hud.pristine(), file.toString());
+      assertEquals(expected, hud.atEnd().cost(), 0.0, file.toString());
+    }
+  }
 }

@@ -2,6 +2,7 @@ package org.swim2d.gui.scene;
 
 import java.awt.Color;
 import java.util.List;
+import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
 
@@ -10,8 +11,14 @@ import org.swim2d.control.spec.ExperimentSpec;
  *
  * @param scene what was loaded
  * @param parts one per character, in scene order (the first is the one the HUD's cost scores)
+ * @param recorded the fluid, step rate and legacy switches the (single) parameter file was optimized with, or null
+ *     if it records none ({@link RecordedSettings})
  */
-public record LoadedScene(Scene scene, List<Part> parts) {
+public record LoadedScene(Scene scene, List<Part> parts, EpisodeSettings recorded) {
+  public LoadedScene(Scene scene, List<Part> parts) {
+    this(scene, parts, null);
+  }
+
   /**
    * One loaded character.
    *
@@ -35,5 +42,10 @@ public record LoadedScene(Scene scene, List<Part> parts) {
 
   public LoadedScene {
     parts = List.copyOf(parts);
+  }
+
+  /** The recorded settings, if any. */
+  public java.util.Optional<EpisodeSettings> recordedSettings() {
+    return java.util.Optional.ofNullable(recorded);
   }
 }

@@ -5,6 +5,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.InputException;
 import org.swim2d.control.spec.CharacterLibrary;
 import org.swim2d.control.spec.CharacterSpec;
@@ -58,7 +59,11 @@ public final class SceneLoader {
       Color color = p.color() != null ? p.color() : Palette.character(i);
       parts.add(new LoadedScene.Part(spec, experiment, params, source, color));
     }
-    return new LoadedScene(scene, parts);
+    EpisodeSettings recorded = null;
+    if (scene.parts().size() == 1 && scene.parts().get(0).params() != null) {
+      recorded = RecordedSettings.of(scene.parts().get(0).params()).orElse(null);
+    }
+    return new LoadedScene(scene, parts, recorded);
   }
 
   /** The search's start vector: the experiment's initial value in every slot. */

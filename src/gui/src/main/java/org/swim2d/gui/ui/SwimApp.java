@@ -57,6 +57,8 @@ public final class SwimApp {
   private boolean loop;
   private FluidParams fluid = FluidParams.water();
   private WorldSettings world = WorldSettings.defaults();
+  private java.util.Set<org.swim2d.control.Legacy> legacy = java.util.Set.of();
+  private EpisodeSettings reference = EpisodeSettings.defaults();
   private Recorder recorder;
   private String status;
   private String lastError;
@@ -120,12 +122,35 @@ public final class SwimApp {
     }
     boolean sameScene = scene != null && scene.equals(s);
     scene = s;
-    sim = new Simulation(loaded, settings(), EpisodeSettings.defaults());
+    adoptRecorded(loaded);
+    sim = new Simulation(loaded, settings(), reference);
     if (!sameScene) {
       camera.set(s.camera());
     }
     clock.clear();
     fire();
+  }
+
+  /**
+   * A file optimized with another fluid, step rate or legacy switches (its run.json or comment lines say so) is
+   * replayed with them, and the HUD compares with evaluate under those flags; otherwise the live settings stay.
+   */
+  private void adoptRecorded(LoadedScene loaded) {
+    EpisodeSettings rec = loaded.recorded();
+    if (rec != null && !rec.equals(EpisodeSettings.defaults())) {
+      fluid = rec.fluid();
+      world = world.withHz(rec.world().hz());
+      legacy = rec.legacy();
+      reference = rec;
+    } else {
+      legacy = java.util.Set.of();
+      reference = EpisodeSettings.defaults();
+    }
+  }
+
+  /** The settings {@code swim-optimize evaluate} would use for the current scene's file. */
+  public EpisodeSettings reference() {
+    return reference;
   }
 
   public boolean next(int direction) {
@@ -163,7 +188,7 @@ public final class SwimApp {
   public void reset() {
     SceneLoader.Outcome outcome = scenes.contains(scene) ? loader.tryLoad(scene) : null;
     if (outcome != null && outcome.ok()) {
-      sim = new Simulation(outcome.scene(), settings(), EpisodeSettings.defaults());
+      sim = new Simulation(outcome.scene(), settings(), reference);
     } else {
       if (outcome != null) {
         error(outcome.error());
@@ -334,9 +359,9 @@ public final class SwimApp {
     fire();
   }
 
-  /** The episode settings new scenes start with: the live fluid and stepping, no legacy switches. */
+  /** The episode settings scenes run with: the live fluid and stepping, and the scene file's legacy switches. */
   public EpisodeSettings settings() {
-    return new EpisodeSettings(fluid, world, java.util.Set.of());
+    return new EpisodeSettings(fluid, world, legacy);
   }
 
   // ---- Hands ----
@@ -428,6 +453,9 @@ public final class SwimApp {
     String source = sim.scene().parts().isEmpty() ? scene.name() : sim.scene().parts().get(0).paramsSource();
     String title = scene.name().startsWith(source) || sim.scene().parts().size() > 1 ? scene.name()
         : scene.name() + "   [" + source + "]";
+    if (!legacy.isEmpty()) {
+      title += "   legacy: " + org.swim2d.control.Legacy.format(legacy);
+    }
     return new Overlay(title, marks && paused, marks && recording(), clock.speed(), fps, status);
   }
 
