@@ -3,7 +3,7 @@ package org.swim2d.bench;
 import java.util.Locale;
 
 /**
- * Runs one variant of one case in a loop for a while, for a profiler: {@code Spin <case> episode|bare <seconds>}.
+ * Runs one variant of one case in a loop for a while, for a profiler: {@code Spin <case> episode|bare|fluid <seconds>}.
  * Prints the number of episodes and the mean time per episode.
  */
 public final class Spin {
@@ -15,6 +15,7 @@ public final class Spin {
     BenchCase.Fixture f = BenchCase.of(args[0]).load();
     String variant = args.length > 1 ? args[1] : "episode";
     double seconds = args.length > 2 ? Double.parseDouble(args[2]) : 20;
+    Snapshots snaps = variant.equals("fluid") ? new Snapshots(f, 20) : null;
     long end = System.nanoTime() + (long) (seconds * 1e9);
     long t0 = System.nanoTime();
     long n = 0;
@@ -22,7 +23,14 @@ public final class Spin {
       sink += switch (variant) {
         case "episode" -> f.evaluator().evaluate(f.params()).cost();
         case "bare" -> f.bare().run(f.steps());
-        default -> throw new IllegalArgumentException("variant: episode or bare, was " + variant);
+        case "fluid" -> {
+          double s = 0;
+          for (int i = 0; i < f.steps(); i++) {
+            s += snaps.fluid();
+          }
+          yield s;
+        }
+        default -> throw new IllegalArgumentException("variant: episode, bare or fluid, was " + variant);
       };
       n++;
     }
