@@ -13,6 +13,7 @@ import org.swim2d.gui.scene.SceneLoader;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.run.RunDirectory;
+import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.RunTimes;
 import org.swim2d.optimize.search.Cancellation;
 import org.swim2d.optimize.search.CmaesSearch;
@@ -53,7 +54,7 @@ public final class OptimizationJob {
   private final EpisodeSettings episode;
   private final SearchSettings search;
   private final Path folder;
-  private final RunFolderWriter writer;
+  private final RunRecord record;
   private final Cancellation cancellation = new Cancellation();
   private final HistoryRecorder history = new HistoryRecorder();
   private final AtomicReference<Thread> thread = new AtomicReference<>();
@@ -70,7 +71,7 @@ public final class OptimizationJob {
     new CmaesSearch(search, character.layout().size()); // rejects bad settings now, on the caller's thread
     this.folder = RunDirectory.defaultFolder(runsRoot, character.id(),
         experiment.isDefault() ? null : experiment.name(), ZonedDateTime.now());
-    this.writer = new RunFolderWriter(character, experiment, episode, search, library);
+    this.record = new RunRecord(character, experiment, RunRecord.characterFile(character, library), episode, search);
   }
 
   public Path folder() {
@@ -155,13 +156,14 @@ public final class OptimizationJob {
       public void onRestartDone(RestartResult r) {
         if (r.completed() && !cancellation.isCancelled()) {
           done.add(r);
-          writer.write(dir, new SearchResult(done, true), history.rows(), clock.stop(), false);
+          record.write(dir, evaluator, new SearchResult(done, true), history.rows(), clock.stop(), null);
         }
       }
     };
     CmaesSearch cmaes = new CmaesSearch(search, character.layout().size());
     SearchResult result = cmaes.run(objective, SearchListener.all(history, live), cancellation, List.of());
-    EpisodeResult best = writer.write(dir, result, history.rows(), clock.stop(), true);
+    EpisodeResult best = record.write(dir, evaluator, result, history.rows(), clock.stop(),
+        character.id() + " " + experiment.name() + ", seed " + search.seed());
     return new Outcome(result, folder, best);
   }
 

@@ -1,5 +1,6 @@
 package org.swim2d.gui.render;
 
+import org.swim2d.optimize.cli.FluidOptions;
 import java.awt.Color;
 import java.awt.Font;
 import java.awt.Graphics2D;

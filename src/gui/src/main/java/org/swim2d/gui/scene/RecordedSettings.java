@@ -1,20 +1,13 @@
 package org.swim2d.gui.scene;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Map;
 import java.util.Optional;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import org.swim2d.control.EpisodeSettings;
-import org.swim2d.control.Legacy;
-import org.swim2d.physics.FluidParams;
-import org.swim2d.physics.WorldSettings;
+import org.swim2d.optimize.run.RunRecord;
 
 /**
  * The fluid, step rate and legacy switches a parameter file was optimized with, so the window replays it as it
@@ -23,9 +16,6 @@ import org.swim2d.physics.WorldSettings;
  * (the original's format, hand-made files).
  */
 public final class RecordedSettings {
-  private static final Pattern FLUID = Pattern.compile(
-      "density ([^,]+), drag ([^,]+), p ([^,]+), C_b ([^,]+), flow ([^,]+), lift ([^,]+), ([^ ]+) Hz");
-
   private RecordedSettings() {}
 
   public static Optional<EpisodeSettings> of(Path params) {
@@ -43,42 +33,21 @@ public final class RecordedSettings {
     }
   }
 
+  @SuppressWarnings("unchecked")
   private static Optional<EpisodeSettings> fromRunJson(Path json) throws IOException {
-    JsonNode options = new ObjectMapper().readTree(json.toFile()).path("subject").path("options");
-    JsonNode f = options.path("fluid");
-    if (!f.isObject() || !options.path("hz").isNumber()) {
+    Map<String, Object> run = new ObjectMapper().readValue(json.toFile(), Map.class);
+    Object subject = run.get("subject");
+    if (!(subject instanceof Map<?, ?> m) || !(m.get("options") instanceof Map<?, ?> options)) {
       return Optional.empty();
     }
-    FluidParams fluid = new FluidParams(f.path("density").asDouble(), f.path("drag").asDouble(),
-        f.path("drag_exponent").asDouble(), f.path("buoyancy").asDouble(), f.path("flow").asDouble(),
-        f.path("surface").asDouble(FluidParams.water().surfaceHeight()), f.path("lift").asDouble());
-    List<String> legacy = new ArrayList<>();
-    options.path("legacy").forEach(n -> legacy.add(n.asText()));
-    return Optional.of(new EpisodeSettings(fluid, WorldSettings.defaults().withHz(options.path("hz").asDouble()),
-        Legacy.parse(String.join(",", legacy))));
+    try {
+      return Optional.of(RunRecord.episodeFromOptions((Map<String, Object>) options));
+    } catch (IllegalArgumentException | ClassCastException e) {
+      return Optional.empty(); // not a fluid record: try the comment lines
+    }
   }
 
   private static Optional<EpisodeSettings> fromComments(Map<String, String> meta) {
-    String fluidText = meta.get("fluid");
-    String legacyText = meta.get("legacy");
-    if (fluidText == null && legacyText == null) {
-      return Optional.empty();
-    }
-    FluidParams fluid = FluidParams.water();
-    WorldSettings world = WorldSettings.defaults();
-    if (fluidText != null) {
-      Matcher m = FLUID.matcher(fluidText);
-      if (!m.matches()) {
-        return Optional.empty();
-      }
-      fluid = new FluidParams(num(m, 1), num(m, 2), num(m, 3), num(m, 4), num(m, 5), fluid.surfaceHeight(),
-          num(m, 6));
-      world = world.withHz(num(m, 7));
-    }
-    return Optional.of(new EpisodeSettings(fluid, world, Legacy.parse(legacyText)));
-  }
-
-  private static double num(Matcher m, int group) {
-    return Double.parseDouble(m.group(group).strip());
+    return RunRecord.fromDescription(meta.get("fluid"), meta.get("legacy"));
   }
 }

@@ -22,9 +22,10 @@ import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.AtomicFiles;
+import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.io.ParameterSet;
-import org.swim2d.physics.FluidParams;
+import org.swim2d.optimize.run.RunRecord;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -104,8 +105,8 @@ final class EvaluateCommand implements Callable<Integer> {
     if (seconds != null) {
       length = FluidOptions.finite("--seconds", seconds);
       if (length <= 0 || length > MAX_SECONDS) {
-        throw new InputException("--seconds must be in (0, " + Values.format(MAX_SECONDS) + "], was "
-            + Values.format(length));
+        throw new InputException("--seconds must be in (0, " + Numbers.format(MAX_SECONDS) + "], was "
+            + Numbers.format(length));
       }
     }
     if (trace != null) {
@@ -184,7 +185,7 @@ final class EvaluateCommand implements Callable<Integer> {
     m.put("max_depth", finiteOrNull(r.maxDepth()));
     m.put("energy", finiteOrNull(r.energy()));
     m.put("legacy", settings.legacy().stream().sorted().map(Legacy::id).toList());
-    m.put("fluid", fluidMap(settings.fluid()));
+    m.put("fluid", RunRecord.fluidMap(settings.fluid()));
     m.put("hz", settings.world().hz());
     return m;
   }
@@ -194,17 +195,6 @@ final class EvaluateCommand implements Callable<Integer> {
     return r.steps() / settings.world().hz();
   }
 
-  static Map<String, Object> fluidMap(FluidParams f) {
-    Map<String, Object> m = new LinkedHashMap<>();
-    m.put("density", f.density());
-    m.put("drag", f.dragCoefficient());
-    m.put("drag_exponent", f.dragExponent());
-    m.put("buoyancy", f.buoyancyScale());
-    m.put("flow", f.flowVelocity());
-    m.put("lift", f.liftCoefficient());
-    m.put("surface", f.surfaceHeight());
-    return m;
-  }
 
   private static Object finiteOrNull(double v) {
     return Double.isFinite(v) ? v : null;
@@ -223,16 +213,7 @@ final class EvaluateCommand implements Callable<Integer> {
   static void print(PrintWriter out, CharacterSpec character, ExperimentSpec experiment, Path file,
       EpisodeSettings settings, EpisodeResult r) {
     out.printf("%s %s: %s%n", character.id(), experiment.name(), file);
-    out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), describe(settings));
+    out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), RunRecord.describe(settings));
     Statistics.print(out, r, simulatedSeconds(r, settings));
-  }
-
-  /** The fluid and step rate in one line, e.g. {@code density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz}. */
-  static String describe(EpisodeSettings s) {
-    FluidParams f = s.fluid();
-    return "density " + Values.format(f.density()) + ", drag " + Values.format(f.dragCoefficient()) + ", p "
-        + Values.format(f.dragExponent()) + ", C_b " + Values.format(f.buoyancyScale()) + ", flow "
-        + Values.format(f.flowVelocity()) + ", lift " + Values.format(f.liftCoefficient()) + ", "
-        + Values.format(s.world().hz()) + " Hz";
   }
 }

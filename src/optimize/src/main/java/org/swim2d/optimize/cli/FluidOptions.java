@@ -4,6 +4,7 @@ import java.util.Set;
 import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.InputException;
 import org.swim2d.control.Legacy;
+import org.swim2d.optimize.io.Numbers;
 import org.swim2d.physics.FluidParams;
 import org.swim2d.physics.WorldSettings;
 import picocli.CommandLine.Option;
@@ -59,7 +60,7 @@ public final class FluidOptions {
   }
 
   /** The episode settings these options describe; an {@link InputException} naming the option if one is bad. */
-  EpisodeSettings settings() {
+  public EpisodeSettings settings() {
     FluidParams f = FluidParams.water();
     if (density != null) {
       f = f.withDensity(atLeast("--density", density, 0));
@@ -70,7 +71,7 @@ public final class FluidOptions {
     if (dragExponent != null) {
       double p = finite("--drag-exponent", dragExponent);
       if (p < 1 || p > 2) {
-        throw new InputException("--drag-exponent must be in [1, 2], was " + Values.format(p));
+        throw new InputException("--drag-exponent must be in [1, 2], was " + Numbers.format(p));
       }
       f = f.withDragExponent(p);
     }
@@ -87,7 +88,7 @@ public final class FluidOptions {
     if (hz != null) {
       double h = finite("--hz", hz);
       if (h <= 0 || h > MAX_HZ) {
-        throw new InputException("--hz must be in (0, " + Values.format(MAX_HZ) + "], was " + Values.format(h));
+        throw new InputException("--hz must be in (0, " + Numbers.format(MAX_HZ) + "], was " + Numbers.format(h));
       }
       w = w.withHz(h);
     }
@@ -96,7 +97,7 @@ public final class FluidOptions {
 
   static double finite(String option, double v) {
     if (!Double.isFinite(v)) {
-      throw new InputException(option + " must be a finite number, was " + Values.format(v));
+      throw new InputException(option + " must be a finite number, was " + Numbers.format(v));
     }
     return v;
   }
@@ -104,7 +105,7 @@ public final class FluidOptions {
   static double atLeast(String option, double v, double min) {
     finite(option, v);
     if (v < min) {
-      throw new InputException(option + " must be >= " + Values.format(min) + ", was " + Values.format(v));
+      throw new InputException(option + " must be >= " + Numbers.format(min) + ", was " + Numbers.format(v));
     }
     return v;
   }

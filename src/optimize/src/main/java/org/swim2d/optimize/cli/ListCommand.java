@@ -11,6 +11,7 @@ import org.swim2d.control.Legacy;
 import org.swim2d.control.spec.CharacterLibrary;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.optimize.io.Numbers;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -69,7 +70,7 @@ final class ListCommand implements Callable<Integer> {
       List<String[]> rows = new ArrayList<>();
       rows.add(new String[] {"experiment", "goal", "weights S/D/E/R", "seconds", "iterations", "description"});
       for (ExperimentSpec e : c.experiments()) {
-        rows.add(new String[] {e.name(), goal(e), weights(e), Values.format(e.seconds()),
+        rows.add(new String[] {e.name(), goal(e), weights(e), Numbers.format(e.seconds()),
             Integer.toString(e.iterations()), e.description()});
       }
       table(out, rows);
@@ -86,16 +87,16 @@ final class ListCommand implements Callable<Integer> {
   static String goal(ExperimentSpec e) {
     List<String> g = new ArrayList<>();
     if (e.speedWeight() > 0) {
-      g.add("v " + Values.format(e.goalSpeed()) + " m/s");
+      g.add("v " + Numbers.format(e.goalSpeed()) + " m/s");
     }
     if (e.displacementWeight() > 0) {
-      g.add("x " + Values.format(e.goalDisplacement()) + " m");
+      g.add("x " + Numbers.format(e.goalDisplacement()) + " m");
     }
     if (e.depthWeight() > 0) {
-      g.add("depth <= " + Values.format(e.depthThreshold()) + " m (w " + Values.format(e.depthWeight()) + ")");
+      g.add("depth <= " + Numbers.format(e.depthThreshold()) + " m (w " + Numbers.format(e.depthWeight()) + ")");
     }
     if (e.settleSeconds() > 0) {
-      g.add("after " + Values.format(e.settleSeconds()) + " s");
+      g.add("after " + Numbers.format(e.settleSeconds()) + " s");
     }
     if (!e.fluidVariants().isEmpty()) {
       g.add("mean of " + e.fluidVariants().size() + " fluids");
@@ -104,8 +105,8 @@ final class ListCommand implements Callable<Integer> {
   }
 
   static String weights(ExperimentSpec e) {
-    return Values.format(e.speedWeight()) + "/" + Values.format(e.displacementWeight()) + "/"
-        + Values.format(e.energyWeight()) + "/" + Values.format(e.orientationWeight());
+    return Numbers.format(e.speedWeight()) + "/" + Numbers.format(e.displacementWeight()) + "/"
+        + Numbers.format(e.energyWeight()) + "/" + Numbers.format(e.orientationWeight());
   }
 
   private static void table(PrintWriter out, List<String[]> rows) {

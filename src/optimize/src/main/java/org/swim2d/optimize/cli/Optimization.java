@@ -7,7 +7,6 @@ import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.time.ZonedDateTime;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -26,11 +25,12 @@ import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
-import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.progress.Progress;
 import org.swim2d.optimize.progress.ProgressListener;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
+import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.RunSubject;
 import org.swim2d.optimize.run.RunTimes;
 import org.swim2d.optimize.search.Cancellation;
@@ -42,8 +42,6 @@ import org.swim2d.optimize.search.RestartResult;
 import org.swim2d.optimize.search.SearchListener;
 import org.swim2d.optimize.search.SearchResult;
 import org.swim2d.optimize.search.SearchSettings;
-import org.swim2d.physics.FluidParams;
-import org.swim2d.physics.WorldSettings;
 
 /**
  * One call of the optimize command: its character-experiment pairs ("jobs"), each checked completely before any
@@ -70,9 +68,8 @@ final class Optimization {
       return character.id() + " " + experiment.name();
     }
 
-    RunSubject subject() {
-      return new RunSubject(character.id(), characterFile, character.contentHash(),
-          experiment.isDefault() ? null : experiment.name(), character.layout().size(), options(episode, experiment));
+    RunRecord record() {
+      return new RunRecord(character, experiment, characterFile, episode, search);
     }
   }
 
@@ -121,7 +118,7 @@ final class Optimization {
         throw new InputException(folder + ": two pairs would write the same run folder");
       }
       folders.add(folder.toAbsolutePath().normalize());
-      jobs.add(new Job(t.character(), t.experiment(), characterFile(library, t.character()), episode, s, folder,
+      jobs.add(new Job(t.character(), t.experiment(), RunRecord.characterFile(t.character(), library), episode, s, folder,
           List.of(), List.of(), false));
     }
     return new Optimization(c, jobs, parallel);
@@ -188,57 +185,14 @@ final class Optimization {
   }
 
   /** How run.json names the character: its ID if it is in the library, else the file's absolute path. */
-  private static String characterFile(CharacterLibrary library, CharacterSpec c) {
-    Path inLibrary = library.folder().resolve(c.id() + ".json").toAbsolutePath().normalize();
-    Path source = c.source().toAbsolutePath().normalize();
-    return source.equals(inLibrary) ? c.id() : source.toString();
-  }
-
-  /** run.json's {@code subject.options}: what shapes the cost besides the character file. */
-  static Map<String, Object> options(EpisodeSettings episode, ExperimentSpec e) {
-    Map<String, Object> m = new LinkedHashMap<>();
-    m.put("fluid", EvaluateCommand.fluidMap(episode.fluid()));
-    m.put("hz", episode.world().hz());
-    m.put("legacy", episode.legacy().stream().sorted().map(Legacy::id).toList());
-    Map<String, Object> x = new LinkedHashMap<>();
-    x.put("seconds", e.seconds());
-    x.put("goalSpeed", e.goalSpeed());
-    x.put("goalDisplacement", e.goalDisplacement());
-    Map<String, Object> w = new LinkedHashMap<>();
-    w.put("speed", e.speedWeight());
-    w.put("displacement", e.displacementWeight());
-    w.put("energy", e.energyWeight());
-    w.put("orientation", e.orientationWeight());
-    w.put("depth", e.depthWeight());
-    x.put("weights", w);
-    x.put("orientationThreshold", e.orientationThreshold());
-    x.put("depthThreshold", e.depthThreshold());
-    x.put("settle", e.settleSeconds());
-    x.put("fluidVariants", e.fluidVariants().stream()
-        .map(v -> Map.of("density", v.densityScale(), "drag", v.dragScale())).toList());
-    m.put("experiment", x);
-    return m;
-  }
-
-  /** The episode settings recorded by {@link #options}. */
+  /** The episode settings recorded in run.json's subject options. */
   static EpisodeSettings episodeFromOptions(Path json, Map<String, Object> options) {
     try {
-      @SuppressWarnings("unchecked")
-      Map<String, Object> f = (Map<String, Object>) options.get("fluid");
-      FluidParams fluid = new FluidParams(num(f, "density"), num(f, "drag"), num(f, "drag_exponent"),
-          num(f, "buoyancy"), num(f, "flow"), num(f, "surface"), num(f, "lift"));
-      WorldSettings world = WorldSettings.defaults().withHz(((Number) options.get("hz")).doubleValue());
-      @SuppressWarnings("unchecked")
-      List<String> legacy = (List<String>) options.get("legacy");
-      return new EpisodeSettings(fluid, world, Legacy.parse(String.join(",", legacy)));
-    } catch (ClassCastException | NullPointerException | IllegalArgumentException e) {
+      return RunRecord.episodeFromOptions(options);
+    } catch (ClassCastException | IllegalArgumentException e) {
       throw new InputException(json + ": subject.options do not describe a fluid, hz and legacy switches ("
           + e.getMessage() + ")");
     }
-  }
-
-  private static double num(Map<String, Object> m, String key) {
-    return ((Number) m.get(key)).doubleValue();
   }
 
   /** Runs every job; returns the exit status. */
@@ -346,7 +300,7 @@ final class Optimization {
       public void onRestartDone(RestartResult r) {
         if (r.completed() && !cancel.isCancelled()) {
           done.add(r);
-          write(job, dir, evaluator, new SearchResult(done, true), history.rows(), clock.stop(), false);
+          job.record().write(dir, evaluator, new SearchResult(done, true), history.rows(), clock.stop(), null);
         }
       }
     };
@@ -361,41 +315,9 @@ final class Optimization {
       throw e;
     }
     RunTimes times = clock.stop();
-    EpisodeResult best = write(job, dir, evaluator, result, history.rows(), times, true);
+    EpisodeResult best = job.record().write(dir, evaluator, result, history.rows(), times,
+        job.label() + ", seed " + job.search().seed());
     return new Outcome(job, result, best, times);
-  }
-
-  /** Writes the run folder; returns the best vector's evaluation (null if nothing was evaluated). */
-  private static EpisodeResult write(Job job, RunDirectory dir, Evaluator evaluator, SearchResult result,
-      List<GenerationStats> rows, RunTimes times, boolean plot) {
-    EpisodeResult best = null;
-    Map<String, Double> terms = Map.of();
-    if (result.best().isPresent()) {
-      double[] x = result.bestVector();
-      best = evaluator.evaluate(x);
-      terms = new LinkedHashMap<>();
-      terms.put("speed", best.terms().speed());
-      terms.put("displacement", best.terms().displacement());
-      terms.put("energy", best.terms().energy());
-      terms.put("orientation", best.terms().orientation());
-      terms.put("depth", best.terms().depth());
-      dir.writeParams(job.character().layout(), x, metadata(job, result.bestCost()));
-    }
-    dir.writeHistory(rows);
-    dir.writeRunInfo(RunInfo.of(job.subject(), job.search(), result, terms, times));
-    if (plot) {
-      dir.writePlot(rows, job.label() + ", seed " + job.search().seed());
-    }
-    return best;
-  }
-
-  /** params.csv's comment lines: only what is the same for identical runs. */
-  static Map<String, String> metadata(Job job, double cost) {
-    Map<String, String> m = ParameterFile.metadata(job.character().id(), job.experiment().name(), cost);
-    m.put("seed", Long.toString(job.search().seed()));
-    m.put("legacy", Legacy.format(job.episode().legacy()));
-    m.put("fluid", EvaluateCommand.describe(job.episode()));
-    return m;
   }
 
   private ProgressListener progress(Job job, int restarts) {
@@ -416,7 +338,7 @@ final class Optimization {
             + "%d thread%s, stop cost %s, legacy %s -> %s", j.resumed() ? "resuming " : "", j.label(), n,
         s.populationOf(0, n), s.iterations(), restarts, s.seed(),
         command.seed == null && !j.resumed() ? " (default)" : "", s.threads(), s.threads() == 1 ? "" : "s",
-        Values.brief(s.stopCost()), Legacy.format(j.episode().legacy()), j.folder())
+        Numbers.brief(s.stopCost()), Legacy.format(j.episode().legacy()), j.folder())
         + (j.resumed() ? " (" + j.completed().size() + " restarts kept)" : "");
   }
 
@@ -430,9 +352,9 @@ final class Optimization {
     }
     RestartResult w = r.best().get();
     out.printf(Locale.ROOT, "%s: %sbest cost %s (restart %d of %d, seed %d; %d evaluations%s; %.1f s)%n",
-        j.label(), r.interrupted() ? "INTERRUPTED, best so far: " : "", Values.brief(w.bestCost()), w.restart(),
+        j.label(), r.interrupted() ? "INTERRUPTED, best so far: " : "", Numbers.brief(w.bestCost()), w.restart(),
         j.search().restarts(), j.search().seed(), r.evaluations(),
-        r.penalised() > 0 ? ", " + r.penalised() + " blew up (penalty " + Values.brief(CmaesSearch.NON_FINITE_PENALTY)
+        r.penalised() > 0 ? ", " + r.penalised() + " blew up (penalty " + Numbers.brief(CmaesSearch.NON_FINITE_PENALTY)
             + ")" : "", o.times().wallSeconds());
     if (o.best().cost() != w.bestCost()) {
       out.println("  WARNING: replaying the best vector gave cost " + o.best().cost() + ", the search saw "

@@ -9,16 +9,17 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.swim2d.control.InputException;
+import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.search.SearchSettings;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
-import picocli.CommandLine.ParseResult;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.ParseResult;
 import picocli.CommandLine.Spec;
+import picocli.CommandLine;
 
 /**
  * {@code swim-optimize}: optimizes swimmers with CMA-ES ({@code <character> [<experiment>...]}), replays parameter
@@ -174,7 +175,7 @@ public final class SwimOptimize implements Callable<Integer> {
     if (sigma != null) {
       double v = FluidOptions.finite("--sigma", sigma);
       if (v <= 0) {
-        throw new InputException("--sigma must be > 0, was " + Values.format(v));
+        throw new InputException("--sigma must be > 0, was " + Numbers.format(v));
       }
       s = s.withSigma(v);
     }

@@ -1,13 +1,13 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.io;
 
 import java.util.Locale;
 
 /** Number formatting for messages and human-readable output (files use {@link Double#toString}). */
-final class Values {
-  private Values() {}
+public final class Numbers {
+  private Numbers() {}
 
   /** {@code 3} for 3.0, else Double.toString ({@code 0.7}, {@code NaN}, {@code Infinity}). */
-  static String format(double v) {
+  public static String format(double v) {
     if (v == Math.rint(v) && Math.abs(v) < 1e15) {
       return Long.toString((long) v);
     }
@@ -15,7 +15,7 @@ final class Values {
   }
 
   /** Six significant digits, for tables a person reads. */
-  static String brief(double v) {
+  public static String brief(double v) {
     if (Double.isNaN(v)) {
       return "n/a";
     }

@@ -1,0 +1,194 @@
+package org.swim2d.optimize.run;
+
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.Legacy;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.optimize.cost.EpisodeResult;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.search.GenerationStats;
+import org.swim2d.optimize.search.SearchResult;
+import org.swim2d.optimize.search.SearchSettings;
+import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.WorldSettings;
+
+/**
+ * What a run folder records about one optimization and how it is written, shared by the command line and the
+ * GUI's Optimize panel so both write the same folder: run.json's subject (character, its file and hash, the
+ * experiment, the fluid, step rate and legacy switches), params.csv's comment lines, and the replay of the best
+ * vector whose cost terms go into run.json.
+ *
+ * @param characterFile how the character was named: its ID when it lives in the characters folder, else a path
+ */
+public record RunRecord(CharacterSpec character, ExperimentSpec experiment, String characterFile,
+    EpisodeSettings episode, SearchSettings search) {
+
+  private static final Pattern FLUID = Pattern.compile(
+      "density ([^,]+), drag ([^,]+), p ([^,]+), C_b ([^,]+), flow ([^,]+), lift ([^,]+), ([^ ]+) Hz");
+
+  /** The ID when {@code character} is the library's file of that ID, else the file's path. */
+  public static String characterFile(CharacterSpec character, CharacterLibrary library) {
+    Path inLibrary = library.folder().resolve(character.id() + ".json").toAbsolutePath().normalize();
+    Path source = character.source().toAbsolutePath().normalize();
+    return source.equals(inLibrary) ? character.id() : source.toString();
+  }
+
+  /** run.json's subject. */
+  public RunSubject subject() {
+    return new RunSubject(character.id(), characterFile, character.contentHash(),
+        experiment.isDefault() ? null : experiment.name(), character.layout().size(), options(episode, experiment));
+  }
+
+  /** params.csv's comment lines: only what is the same for identical runs. */
+  public Map<String, String> metadata(double cost) {
+    Map<String, String> m = ParameterFile.metadata(character.id(), experiment.name(), cost);
+    m.put("seed", Long.toString(search.seed()));
+    m.put("legacy", Legacy.format(episode.legacy()));
+    m.put("fluid", describe(episode));
+    return m;
+  }
+
+  /**
+   * Writes (or rewrites, as a checkpoint) the run folder: params.csv of the best vector, history.csv, run.json
+   * with the best vector's replayed cost terms, and convergence.png when {@code plotTitle} is not null. Returns
+   * the best vector's evaluation, or null if nothing was evaluated.
+   */
+  public EpisodeResult write(RunDirectory dir, Evaluator evaluator, SearchResult result,
+      List<GenerationStats> rows, RunTimes times, String plotTitle) {
+    EpisodeResult best = null;
+    Map<String, Double> terms = Map.of();
+    if (result.best().isPresent()) {
+      double[] x = result.bestVector();
+      best = evaluator.evaluate(x);
+      terms = termsOf(best);
+      dir.writeParams(character.layout(), x, metadata(result.bestCost()));
+    }
+    dir.writeHistory(rows);
+    dir.writeRunInfo(RunInfo.of(subject(), search, result, terms, times));
+    if (plotTitle != null) {
+      dir.writePlot(rows, plotTitle);
+    }
+    return best;
+  }
+
+  /** The weighted cost terms of eq. 9 by name, as run.json records them. */
+  public static Map<String, Double> termsOf(EpisodeResult r) {
+    Map<String, Double> terms = new LinkedHashMap<>();
+    terms.put("speed", r.terms().speed());
+    terms.put("displacement", r.terms().displacement());
+    terms.put("energy", r.terms().energy());
+    terms.put("orientation", r.terms().orientation());
+    terms.put("depth", r.terms().depth());
+    return terms;
+  }
+
+  /** run.json's {@code subject.options}: fluid, step rate, legacy switches and the experiment's cost settings. */
+  public static Map<String, Object> options(EpisodeSettings episode, ExperimentSpec e) {
+    Map<String, Object> m = new LinkedHashMap<>();
+    m.put("fluid", fluidMap(episode.fluid()));
+    m.put("hz", episode.world().hz());
+    m.put("legacy", episode.legacy().stream().sorted().map(Legacy::id).toList());
+    Map<String, Object> x = new LinkedHashMap<>();
+    x.put("seconds", e.seconds());
+    x.put("goalSpeed", e.goalSpeed());
+    x.put("goalDisplacement", e.goalDisplacement());
+    Map<String, Object> w = new LinkedHashMap<>();
+    w.put("speed", e.speedWeight());
+    w.put("displacement", e.displacementWeight());
+    w.put("energy", e.energyWeight());
+    w.put("orientation", e.orientationWeight());
+    w.put("depth", e.depthWeight());
+    x.put("weights", w);
+    x.put("orientationThreshold", e.orientationThreshold());
+    x.put("depthThreshold", e.depthThreshold());
+    x.put("settle", e.settleSeconds());
+    x.put("fluidVariants", e.fluidVariants().stream()
+        .map(v -> Map.of("density", v.densityScale(), "drag", v.dragScale())).toList());
+    m.put("experiment", x);
+    return m;
+  }
+
+  /** The fluid as run.json and {@code evaluate --json} name its fields. */
+  public static Map<String, Object> fluidMap(FluidParams f) {
+    Map<String, Object> m = new LinkedHashMap<>();
+    m.put("density", f.density());
+    m.put("drag", f.dragCoefficient());
+    m.put("drag_exponent", f.dragExponent());
+    m.put("buoyancy", f.buoyancyScale());
+    m.put("flow", f.flowVelocity());
+    m.put("lift", f.liftCoefficient());
+    m.put("surface", f.surfaceHeight());
+    return m;
+  }
+
+  /**
+   * The episode settings that {@link #options} recorded; IllegalArgumentException (or ClassCastException) if the
+   * map does not describe them.
+   */
+  public static EpisodeSettings episodeFromOptions(Map<String, Object> options) {
+    @SuppressWarnings("unchecked")
+    Map<String, Object> f = (Map<String, Object>) options.get("fluid");
+    if (f == null || !(options.get("hz") instanceof Number hz)) {
+      throw new IllegalArgumentException("no fluid and hz");
+    }
+    FluidParams fluid = new FluidParams(num(f, "density"), num(f, "drag"), num(f, "drag_exponent"),
+        num(f, "buoyancy"), num(f, "flow"), num(f, "surface"), num(f, "lift"));
+    WorldSettings world = WorldSettings.defaults().withHz(hz.doubleValue());
+    @SuppressWarnings("unchecked")
+    List<String> legacy = (List<String>) options.get("legacy");
+    return new EpisodeSettings(fluid, world, Legacy.parse(legacy == null ? "" : String.join(",", legacy)));
+  }
+
+  private static double num(Map<String, Object> m, String key) {
+    Object v = m.get(key);
+    if (!(v instanceof Number n)) {
+      throw new IllegalArgumentException("fluid." + key + " is not a number");
+    }
+    return n.doubleValue();
+  }
+
+  /** params.csv's {@code # fluid:} line: {@code density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz}. */
+  public static String describe(EpisodeSettings s) {
+    FluidParams f = s.fluid();
+    return "density " + Numbers.format(f.density()) + ", drag " + Numbers.format(f.dragCoefficient()) + ", p "
+        + Numbers.format(f.dragExponent()) + ", C_b " + Numbers.format(f.buoyancyScale()) + ", flow "
+        + Numbers.format(f.flowVelocity()) + ", lift " + Numbers.format(f.liftCoefficient()) + ", "
+        + Numbers.format(s.world().hz()) + " Hz";
+  }
+
+  /**
+   * The settings of params.csv's {@code # fluid:} and {@code # legacy:} lines (either may be null); empty if
+   * both are null or the fluid line is not one {@link #describe} wrote.
+   */
+  public static Optional<EpisodeSettings> fromDescription(String fluidLine, String legacyLine) {
+    if (fluidLine == null && legacyLine == null) {
+      return Optional.empty();
+    }
+    FluidParams fluid = FluidParams.water();
+    WorldSettings world = WorldSettings.defaults();
+    if (fluidLine != null) {
+      Matcher m = FLUID.matcher(fluidLine);
+      if (!m.matches()) {
+        return Optional.empty();
+      }
+      fluid = new FluidParams(group(m, 1), group(m, 2), group(m, 3), group(m, 4), group(m, 5),
+          fluid.surfaceHeight(), group(m, 6));
+      world = world.withHz(group(m, 7));
+    }
+    return Optional.of(new EpisodeSettings(fluid, world, Legacy.parse(legacyLine)));
+  }
+
+  private static double group(Matcher m, int g) {
+    return Double.parseDouble(m.group(g).strip());
+  }
+}
