@@ -133,10 +133,7 @@ public final class OptimizationJob {
   /** Runs the search on this thread. */
   public Outcome run(Listener listener) {
     Evaluator evaluator = new Evaluator(character, experiment, episode);
-    Objective objective = x -> {
-      EpisodeResult r = evaluator.evaluate(x);
-      return r.blownUp() ? Double.POSITIVE_INFINITY : r.cost();
-    };
+    Objective objective = evaluator::cost;
     RunDirectory dir = RunDirectory.create(folder);
     RunTimes.Clock clock = RunTimes.start();
     SearchListener live = new SearchListener() {

@@ -284,10 +284,7 @@ final class Optimization {
   /** Runs one job into its run folder. */
   private Outcome runJob(Job job, Cancellation cancel) {
     Evaluator evaluator = new Evaluator(job.character(), job.experiment(), job.episode());
-    Objective objective = x -> {
-      EpisodeResult r = evaluator.evaluate(x);
-      return r.blownUp() ? Double.POSITIVE_INFINITY : r.cost();
-    };
+    Objective objective = evaluator::cost;
     CmaesSearch search = new CmaesSearch(job.search(), job.character().layout().size());
     HistoryRecorder history = job.resumed()
         ? HistoryRecorder.resuming(job.history(), job.completed()) : new HistoryRecorder();

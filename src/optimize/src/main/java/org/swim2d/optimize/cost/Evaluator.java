@@ -37,9 +37,13 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
     return evaluate(params, experiment.seconds(), List.of());
   }
 
-  /** Only the cost, for the optimizer. */
+  /**
+   * Only the cost, for the optimizer: +infinity for a simulation that blew up, which the search turns into its
+   * finite penalty and counts as penalised.
+   */
   public double cost(double[] params) {
-    return evaluate(params).cost();
+    EpisodeResult r = evaluate(params);
+    return r.blownUp() ? Double.POSITIVE_INFINITY : r.cost();
   }
 
   /**
