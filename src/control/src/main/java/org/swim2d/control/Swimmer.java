@@ -37,11 +37,14 @@ public final class Swimmer {
   private final float startY;
   private final float startAngle;
   private final PhaseSource.JointAngles jointAngles;
+  private final boolean feedback;
+  private final double surface;
 
   private double stepEnergy;
   private double legacyStepEnergy;
 
-  private Swimmer(CharacterSpec spec, Body[] bodies, RevoluteJoint[] joints, JointDrive[] drives, Body root) {
+  private Swimmer(CharacterSpec spec, Body[] bodies, RevoluteJoint[] joints, JointDrive[] drives, Body root,
+      double surface) {
     this.spec = spec;
     this.bodies = bodies;
     this.joints = joints;
@@ -51,6 +54,12 @@ public final class Swimmer {
     this.startY = root.getPosition().y;
     this.startAngle = root.getAngle();
     this.jointAngles = j -> this.joints[j].getJointAngle();
+    this.surface = surface;
+    boolean any = false;
+    for (JointDrive d : drives) {
+      any |= d.hasFeedback();
+    }
+    this.feedback = any;
   }
 
   /**
@@ -113,14 +122,15 @@ public final class Swimmer {
           c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
       boolean reaction = c.reaction() || !legacy.contains(Legacy.REACTION_TORQUE);
       boolean passive = c.passive() && legacy.contains(Legacy.HUMAN_MOTORS);
+      double[] gains = c.feedback().values(params, offsets.get(c.block()) + c.basis().freeSlots().size());
       drives[i] =
           c.kind() == ControllerSpec.Kind.TRAJECTORY
               ? JointDrive.tracking(ji, joint, phase, trajectory(c, values),
-                  new PdController(c.kp(), c.kd(), legacy.contains(Legacy.PD_SIGN)), reaction, passive)
+                  new PdController(c.kp(), c.kd(), legacy.contains(Legacy.PD_SIGN)), reaction, passive, gains)
               : JointDrive.motor(ji, joint, phase, motor(c, values, !legacy.contains(Legacy.MOTOR_CLIP)),
                   reaction, passive);
     }
-    return new Swimmer(spec, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())]);
+    return new Swimmer(spec, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())], surface);
   }
 
   /** Offset of each parameter block in the vector, in order of first use (as the layout was built). */
@@ -130,7 +140,7 @@ public final class Swimmer {
     for (ControllerSpec c : spec.controllers()) {
       if (!offsets.containsKey(c.block())) {
         offsets.put(c.block(), next);
-        next += c.basis().freeSlots().size();
+        next += c.freeSlots().size();
       }
     }
     return offsets;
@@ -192,13 +202,23 @@ public final class Swimmer {
   /**
    * Computes and applies every joint torque for character time {@code t} (s). Also totals this step's energy:
    * the sum of |tau_j| (correction 8) and the original's |sum of signed PD torques| + sum of |motor torques|.
+   * Drives with feedback see the root's orientation error wrap(theta - theta_0), angular velocity and depth
+   * (surface height - root centre y) at the start of the step.
    */
   public void actuate(double t) {
     double sum = 0;
     double signedPd = 0;
     double motors = 0;
+    double error = 0;
+    double rate = 0;
+    double depth = 0;
+    if (feedback) {
+      error = Angles.wrap((double) root.getAngle() - startAngle);
+      rate = root.getAngularVelocity();
+      depth = surface - root.getPosition().y;
+    }
     for (JointDrive d : drives) {
-      double tau = d.actuate(t, jointAngles);
+      double tau = d.actuate(t, jointAngles, error, rate, depth);
       sum += Math.abs(tau);
       if (d.isMotor()) {
         motors += Math.abs(tau);

@@ -44,7 +44,8 @@ public final class CharacterLoader {
       Set.of("name", "parent", "child", "anchor", "limits", "copies", "legacy");
   private static final Set<String> CONTROLLER =
       Set.of("joint", "trajectory", "motor", "params", "phase", "kp", "kd", "phaseShift", "meanShift",
-          "reaction", "passive", "legacy");
+          "reaction", "passive", "feedback", "legacy");
+  private static final Set<String> FEEDBACK = Set.of("angle", "rate", "depth");
   private static final Set<String> BASIS = Set.of("type", "terms", "degree", "maxTorque", "map");
   private static final Set<String> MAPPING = Set.of("fixed", "scale", "offset", "abs", "floor");
   private static final Set<String> EXPERIMENT =
@@ -359,8 +360,40 @@ public final class CharacterLoader {
     if (Double.isNaN(kp) || Double.isNaN(kd)) {
       throw c.error("a trajectory controller needs kp and kd");
     }
+    FeedbackSpec feedback = FeedbackSpec.NONE;
+    if (c.has("feedback")) {
+      if (kind == ControllerSpec.Kind.MOTOR) {
+        throw c.get("feedback").error("feedback changes a reference angle; only trajectory controllers have one");
+      }
+      feedback = feedback(c.get("feedback"));
+    }
     return new ControllerSpec(joint, kind, c.text("params", joint), basis, phaseJoint, kp, kd, maxTorque,
-        c.number("phaseShift", 0), c.number("meanShift", 0), c.bool("reaction", true), c.bool("passive", false));
+        c.number("phaseShift", 0), c.number("meanShift", 0), c.bool("reaction", true), c.bool("passive", false),
+        feedback);
+  }
+
+  /** {"angle": g, "rate": g, "depth": g}: each a number (fixed gain) or a mapping (optimized unless fixed). */
+  private static FeedbackSpec feedback(JsonNodes f) {
+    f.requireObject(FEEDBACK);
+    return new FeedbackSpec(gain(f, "angle"), gain(f, "rate"), gain(f, "depth"));
+  }
+
+  private static Mapping gain(JsonNodes f, String key) {
+    if (!f.has(key)) {
+      return Mapping.fixedAt(0);
+    }
+    JsonNodes g = f.get(key);
+    if (g.node().isNumber()) {
+      return Mapping.fixedAt(f.number(key, 0));
+    }
+    if (!g.node().isObject()) {
+      throw g.error("must be a gain (number) or a mapping object ({\"scale\": s, ...} optimizes it)");
+    }
+    Mapping m = mapping(g);
+    if (!Double.isFinite(m.apply(0)) || !Double.isFinite(m.scale()) || !Double.isFinite(m.offset())) {
+      throw g.error("must be finite");
+    }
+    return m;
   }
 
   private static BasisSpec basis(JsonNodes b, ControllerSpec.Kind kind) {
@@ -505,7 +538,7 @@ public final class CharacterLoader {
     Map<String, List<String>> blocks = new LinkedHashMap<>();
     for (int i = 0; i < p.controllers.size(); i++) {
       ControllerSpec c = p.controllers.get(i);
-      List<String> slots = c.basis().freeSlots();
+      List<String> slots = c.freeSlots();
       List<String> seen = blocks.get(c.block());
       if (seen == null) {
         blocks.put(c.block(), slots);

@@ -18,6 +18,8 @@ package org.swim2d.control.spec;
  * @param reaction false: the torque goes with the same sign to both bodies (the original's defect, only under
  *     legacy {@code reaction-torque})
  * @param passive true: no torque at all (the original's torque-motor humans, legacy {@code human-motors})
+ * @param feedback balance and depth feedback added to the reference angle (trajectory only; {@link
+ *     FeedbackSpec#NONE} for none)
  */
 public record ControllerSpec(
     String joint,
@@ -31,7 +33,21 @@ public record ControllerSpec(
     double phaseShift,
     double meanShift,
     boolean reaction,
-    boolean passive) {
+    boolean passive,
+    FeedbackSpec feedback) {
+  public ControllerSpec {
+    if (feedback == null) {
+      feedback = FeedbackSpec.NONE;
+    }
+  }
+
+  /** The optimized slots of this controller's parameter block: the basis slots, then the feedback gains. */
+  public java.util.List<String> freeSlots() {
+    java.util.List<String> s = new java.util.ArrayList<>(basis.freeSlots());
+    s.addAll(feedback.freeSlots());
+    return s;
+  }
+
   public enum Kind {
     TRAJECTORY,
     MOTOR
