@@ -92,8 +92,10 @@ echo "$GROUPS_LIST" | while read -r c e l; do
   echo "$target <- $best"
 done
 
-# Figures and docs/results.md (the corrections table comes from docs/data/corrections.csv, scripts/corrections.sh).
-java -jar dist/swim-report.jar report --runs "$OUT" --params params --docs docs \
-  --started "$start" --runs-seconds $((runs_done - start)) --jobs "$JOBS"
+# Figures and docs/results.md (the corrections table comes from docs/data/corrections.csv, scripts/corrections.sh;
+# the timing sentence is measured only when the runs are made, and kept in docs/data/timing.md).
+timing=()
+[[ -z "${SKIP_RUNS:-}" ]] && timing=(--started "$start" --runs-seconds $((runs_done - start)))
+java -jar dist/swim-report.jar report --runs "$OUT" --params params --docs docs --jobs "$JOBS" "${timing[@]}"
 end=$(date +%s)
 echo "reproduce-paper: $((end - start)) s in total ($((runs_done - start)) s building and running, pool of $JOBS)"

@@ -73,7 +73,8 @@ public final class SwimReport implements Runnable {
     @Option(names = "--docs", defaultValue = "docs", description = "where results.md and images/ go")
     Path docs;
 
-    @Option(names = "--started", description = "epoch seconds the script started (for its timing)")
+    @Option(names = "--started", description = "epoch seconds the script started: its timing is measured and kept "
+        + "in <docs>/data/timing.md (without it, that file's sentence is used)")
     Long started;
 
     @Option(names = "--runs-seconds", description = "seconds the build and runs took")
@@ -104,7 +105,17 @@ public final class SwimReport implements Runnable {
       }
       Map<String, String> convergence = fig.convergence();
       List<CorrectionTable.Row> corrections = CorrectionTable.read(docs.resolve("data/corrections.csv"));
-      String timing = timing(groups);
+      Path timingFile = docs.resolve("data/timing.md");
+      String timing;
+      if (started != null) {
+        timing = timing(groups);
+        Files.createDirectories(timingFile.getParent());
+        Files.writeString(timingFile, timing + "\n");
+      } else if (Files.isRegularFile(timingFile)) {
+        timing = Files.readString(timingFile).strip();
+      } else {
+        timing = timing(groups);
+      }
       ResultsDocument doc = new ResultsDocument(groups, OriginalFacts.load(),
           Commentary.read(docs.resolve("data/commentary.md")), params);
       Files.writeString(docs.resolve("results.md"), doc.render(new ResultsDocument.Inputs(runs.toString(), timing,
