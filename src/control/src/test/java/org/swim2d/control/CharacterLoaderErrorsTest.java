@@ -161,7 +161,7 @@ class CharacterLoaderErrorsTest {
       value = {
         "\"settle\": 1|bad.json: experiments[0].settle: must be shorter than the episode (1.0 s), was 1.0",
         "\"fluidVariants\": [{\"density\": 0}]|bad.json: experiments[0].fluidVariants[0].density: must be > 0, was 0.0",
-        "\"fluidVariants\": [{\"viscosity\": 2}]|bad.json: experiments[0].fluidVariants[0].viscosity: unknown field (allowed: density, drag)",
+        "\"fluidVariants\": [{\"viscosity\": 2}]|bad.json: experiments[0].fluidVariants[0].viscosity: unknown field (allowed: density, drag, weights)",
         "\"fluidVariants\": {}|bad.json: experiments[0].fluidVariants: must be an array",
         "\"weights\": {\"depth\": -1}|bad.json: experiments[0].weights.depth: must be >= 0, was -1.0"
       })

@@ -53,7 +53,7 @@ public final class CharacterLoader {
           "orientationThreshold", "iterations", "stopCost", "printEvery", "population", "sigma",
           "initialValue", "depthThreshold", "settle", "fluidVariants", "legacy");
   private static final Set<String> WEIGHTS = Set.of("speed", "displacement", "energy", "orientation", "depth");
-  private static final Set<String> FLUID_VARIANT = Set.of("density", "drag");
+  private static final Set<String> FLUID_VARIANT = Set.of("density", "drag", "weights");
 
   private final Set<Legacy> legacy;
 
@@ -467,7 +467,13 @@ public final class CharacterLoader {
       for (JsonNodes v : e.get("fluidVariants").elements()) {
         v.requireObject(FLUID_VARIANT);
         double density = v.has("density") ? v.positive("density") : 1;
-        variants.add(new ExperimentSpec.FluidVariant(density, v.nonNegative("drag", 1)));
+        ExperimentSpec.Weights vw = null;
+        if (v.has("weights")) {
+          JsonNodes w = v.get("weights").requireObject(WEIGHTS);
+          vw = new ExperimentSpec.Weights(w.nonNegative("speed", 0), w.nonNegative("displacement", 0),
+              w.nonNegative("energy", 0), w.nonNegative("orientation", 0), w.nonNegative("depth", 0));
+        }
+        variants.add(new ExperimentSpec.FluidVariant(density, v.nonNegative("drag", 1), vw));
       }
     }
     int iterations = e.integer("iterations", 100, 1);

@@ -60,9 +60,15 @@ public record ExperimentSpec(
    *
    * @param densityScale factor on the fluid density rho, > 0
    * @param dragScale factor on the drag coefficient C_d, >= 0
+   * @param weights the cost weights in this fluid, or null for the experiment's own (e.g. a light fluid where
+   *     only forward speed counts)
    */
-  public record FluidVariant(double densityScale, double dragScale) {
+  public record FluidVariant(double densityScale, double dragScale, Weights weights) {
     public static final FluidVariant NOMINAL = new FluidVariant(1, 1);
+
+    public FluidVariant(double densityScale, double dragScale) {
+      this(densityScale, dragScale, null);
+    }
 
     public FluidVariant {
       if (!(Double.isFinite(densityScale) && densityScale > 0)) {
@@ -73,9 +79,28 @@ public record ExperimentSpec(
       }
     }
 
+    /** The episode's own fluid and weights: a robust cost reuses the main episode for it. */
     public boolean isNominal() {
-      return densityScale == 1 && dragScale == 1;
+      return densityScale == 1 && dragScale == 1 && weights == null;
     }
+  }
+
+  /** Cost weights w1..w5 (speed, displacement, energy, orientation, depth), each >= 0. */
+  public record Weights(double speed, double displacement, double energy, double orientation, double depth) {
+    public Weights {
+      for (double w : new double[] {speed, displacement, energy, orientation, depth}) {
+        if (!(Double.isFinite(w) && w >= 0)) {
+          throw new IllegalArgumentException("weights must be finite and >= 0, were " + this);
+        }
+      }
+    }
+  }
+
+  /** The same experiment with other cost weights (a fluid variant's). */
+  public ExperimentSpec withWeights(Weights w) {
+    return new ExperimentSpec(name, description, seconds, goalSpeed, goalDisplacement, w.speed(),
+        w.displacement(), w.energy(), w.orientation(), orientationThreshold, iterations, stopCost, printEvery,
+        population, sigma, initialValue, w.depth(), depthThreshold, settleSeconds, fluidVariants);
   }
 
   /** The same experiment scored in one fluid only (what each variant of a robust experiment runs). */

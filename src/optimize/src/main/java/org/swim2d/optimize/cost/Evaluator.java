@@ -16,7 +16,8 @@ import org.swim2d.physics.FluidParams;
  * builds its own world, so evaluations may run in parallel and stay bit-identical.
  *
  * <p>A robust experiment (one with {@link ExperimentSpec#fluidVariants()}) also runs one episode per fluid variant;
- * its cost and terms are the means over the variants (the nominal variant reuses the main episode), while the
+ * its cost and terms are the means over the variants (the nominal variant reuses the main episode; a variant may
+ * weigh the terms its own way), while the
  * statistics are those of the main episode in the settings' own fluid.
  *
  * @param character the creature
@@ -74,7 +75,11 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
         terms.add(main.terms());
         continue;
       }
-      EpisodeResult r = new Evaluator(character, experiment.withoutFluidVariants(), settings.withFluid(fluid(v)))
+      ExperimentSpec single = experiment.withoutFluidVariants();
+      if (v.weights() != null) {
+        single = single.withWeights(v.weights());
+      }
+      EpisodeResult r = new Evaluator(character, single, settings.withFluid(fluid(v)))
           .evaluate(params, seconds, List.of());
       blown |= r.blownUp();
       terms.add(r.terms());

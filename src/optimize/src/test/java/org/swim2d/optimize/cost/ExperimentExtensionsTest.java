@@ -153,4 +153,25 @@ class ExperimentExtensionsTest {
         b.blownUp()));
     assertTrue(Arrays.stream(X).allMatch(Double::isFinite));
   }
+
+  @Test
+  void aVariantMayWeighTheTermsItsOwnWay() throws IOException {
+    EpisodeSettings s = EpisodeSettings.defaults();
+    CharacterSpec plain = swimmer("\"weights\": {\"speed\": 1, \"depth\": 1}");
+    CharacterSpec speedOnly = swimmer("\"weights\": {\"speed\": 2}");
+    CharacterSpec robust = swimmer("\"weights\": {\"speed\": 1, \"depth\": 1},"
+        + " \"fluidVariants\": [{}, {\"density\": 0.8, \"weights\": {\"speed\": 2}}]");
+    assertEquals(new ExperimentSpec.FluidVariant(0.8, 1, new ExperimentSpec.Weights(2, 0, 0, 0, 0)),
+        robust.experiment("default").fluidVariants().get(1));
+    EpisodeResult nominal = new Evaluator(plain, plain.experiment("default"), s).evaluate(X);
+    EpisodeResult light = new Evaluator(speedOnly, speedOnly.experiment("default"),
+        s.withFluid(s.fluid().withDensity(1.1 * 0.8))).evaluate(X);
+    EpisodeResult r = new Evaluator(robust, robust.experiment("default"), s).evaluate(X);
+    assertEquals(0, light.terms().depth());
+    double mean = (nominal.cost() + light.cost()) / 2;
+    assertEquals(mean, r.cost(), 1e-12 * mean);
+    assertEquals(nominal.terms().depth() / 2, r.terms().depth(), 1e-12 * mean);
+    // the nominal fluid with its own weights is a separate episode, not the main one
+    assertTrue(!new ExperimentSpec.FluidVariant(1, 1, new ExperimentSpec.Weights(1, 0, 0, 0, 0)).isNominal());
+  }
 }
