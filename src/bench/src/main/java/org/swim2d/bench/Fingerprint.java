@@ -23,19 +23,25 @@ import org.swim2d.optimize.cost.Evaluator;
  * and the statistics) for every character, experiment, legacy setting and a few parameter vectors. Run it before
  * and after a performance change: identical output means the change kept behaviour bit for bit.
  *
- * <p>Usage: {@code Fingerprint [vectors-per-case]} (default 3: the start vector 0.05 and seeded random ones).
+ * <p>Usage: {@code Fingerprint [vectors-per-case [flow [lift [drag-exponent]]]]} (default 3 vectors: the start
+ * vector 0.05 and seeded random ones; still water, no lift, p = 1).
  */
 public final class Fingerprint {
   private Fingerprint() {}
 
   public static void main(String[] args) {
     int vectors = args.length > 0 ? Integer.parseInt(args[0]) : 3;
+    double flow = args.length > 1 ? Double.parseDouble(args[1]) : 0;
+    double lift = args.length > 2 ? Double.parseDouble(args[2]) : 0;
+    double dragExponent = args.length > 3 ? Double.parseDouble(args[3]) : 1;
     CharacterLibrary library = CharacterLibrary.locate();
     long all = 17;
     for (String id : library.ids()) {
       for (Set<Legacy> legacy : List.of(Set.<Legacy>of(), Legacy.parse("all"))) {
         CharacterSpec spec = library.load(id, legacy);
         EpisodeSettings settings = EpisodeSettings.defaults().withLegacy(legacy);
+        settings = settings.withFluid(settings.fluid().withFlowVelocity(flow).withLiftCoefficient(lift)
+            .withDragExponent(dragExponent));
         for (ExperimentSpec exp : spec.experiments()) {
           Random random = new Random(id.hashCode() * 31L + exp.name().hashCode());
           for (int v = 0; v < vectors; v++) {

@@ -44,6 +44,8 @@ public final class FluidController {
   private final double[] vertexY = new double[MAX_CHAIN];
   private final double[] chainX = new double[MAX_CHAIN];
   private final double[] chainY = new double[MAX_CHAIN];
+  private final double[] velocityX = new double[MAX_CHAIN];
+  private final double[] velocityY = new double[MAX_CHAIN];
   private final double[] centroid = new double[2];
   private final Vec2 point = new Vec2();
   private final Vec2 force = new Vec2();
@@ -170,8 +172,18 @@ public final class FluidController {
     pieces.ensureRoom(1, m);
     drag.ensureRoom(2 * (m - 1));
     lift.ensureRoom(2 * (m - 1));
+    // Velocity of each chain point relative to the fluid, v_body + w x (p - c) - flow, once per point although
+    // the two edges meeting there both sample it (applying forces leaves the body's velocities as they are).
+    Vec2 linear = body.getLinearVelocity();
+    Vec2 center = body.getWorldCenter();
+    double w = body.getAngularVelocity();
+    double flow = fluid.flowVelocity();
+    for (int i = 0; i < m; i++) {
+      velocityX[i] = linear.x - w * (chainY[i] - center.y) - flow;
+      velocityY[i] = linear.y + w * (chainX[i] - center.x);
+    }
     for (int i = 0; i + 1 < m; i++) {
-      edgeForces(body, chainX[i], chainY[i], chainX[i + 1], chainY[i + 1], fluid);
+      edgeForces(body, i, fluid);
     }
 
     // Eq. 1; below float epsilon of wet area the original gives no buoyancy.
@@ -186,8 +198,15 @@ public final class FluidController {
     pieces.add(body, fixture, chainX, chainY, outline, area, cx, cy, buoyancy);
   }
 
-  /** Drag and lift on submerged edge a -> b (counter-clockwise, so (e_y, -e_x) points out of the body). */
-  private void edgeForces(Body body, double ax, double ay, double bx, double by, FluidParams fluid) {
+  /**
+   * Drag and lift on submerged edge a -> b, chain points i and i + 1 (counter-clockwise, so (e_y, -e_x) points out
+   * of the body).
+   */
+  private void edgeForces(Body body, int i, FluidParams fluid) {
+    double ax = chainX[i];
+    double ay = chainY[i];
+    double bx = chainX[i + 1];
+    double by = chainY[i + 1];
     double ex = bx - ax;
     double ey = by - ay;
     double length = Math.sqrt(ex * ex + ey * ey);
@@ -196,19 +215,16 @@ public final class FluidController {
     }
     double nx = ey / length;
     double ny = -ex / length;
-    edgeSample(body, ax, ay, ex, ey, length, nx, ny, fluid);
-    edgeSample(body, bx, by, ex, ey, length, nx, ny, fluid);
+    edgeSample(body, ax, ay, velocityX[i], velocityY[i], ex, ey, length, nx, ny, fluid);
+    edgeSample(body, bx, by, velocityX[i + 1], velocityY[i + 1], ex, ey, length, nx, ny, fluid);
   }
 
-  /** One end (weight 1/2) of a submerged edge e with unit outward normal n, at world point p. */
-  private void edgeSample(Body body, double px, double py, double ex, double ey, double length,
-                          double nx, double ny, FluidParams fluid) {
-    // Velocity of the body point relative to the fluid: v_body + w x (p - c) - flow.
-    Vec2 linear = body.getLinearVelocity();
-    Vec2 center = body.getWorldCenter();
-    double w = body.getAngularVelocity();
-    double vx = linear.x - w * (py - center.y) - fluid.flowVelocity();
-    double vy = linear.y + w * (px - center.x);
+  /**
+   * One end (weight 1/2) of a submerged edge e with unit outward normal n, at world point p moving at v relative
+   * to the fluid.
+   */
+  private void edgeSample(Body body, double px, double py, double vx, double vy, double ex, double ey,
+                          double length, double nx, double ny, FluidParams fluid) {
     double normalSpeed = vx * nx + vy * ny;
     if (!(normalSpeed > 0)) {
       return; // trailing face: no drag, no lift
