@@ -13,7 +13,6 @@ import org.swim2d.control.Episode;
 import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.SwimStatistics;
 import org.swim2d.control.Swimmer;
-import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.gui.scene.LoadedScene;
 import org.swim2d.gui.scene.Scene;
 import org.swim2d.optimize.cost.CostFunction;
@@ -114,32 +113,8 @@ public final class Simulation {
   private EpisodeResult endResult() {
     EpisodeResult main = Evaluator.result(episode, cost, stats[0]);
     LoadedScene.Part p = scene.parts().get(0);
-    List<ExperimentSpec.FluidVariant> variants = p.experiment().fluidVariants();
-    if (variants.isEmpty()) {
-      return main;
-    }
-    Evaluator evaluator = new Evaluator(p.spec(), p.experiment(), settings);
-    List<CostTerms> terms = new ArrayList<>();
-    boolean blown = main.blownUp();
-    for (ExperimentSpec.FluidVariant v : variants) {
-      if (v.isNominal()) {
-        terms.add(main.terms());
-        continue;
-      }
-      EpisodeResult r = new Evaluator(p.spec(), p.experiment().withoutFluidVariants(),
-          settings.withFluid(evaluator.fluid(v))).evaluate(p.params(), p.experiment().seconds(), List.of());
-      blown |= r.blownUp();
-      terms.add(r.terms());
-    }
-    CostTerms mean = CostTerms.mean(terms);
-    double total = mean.total();
-    if (blown || !Double.isFinite(total)) {
-      blown = true;
-      total = Evaluator.BLOW_UP_PENALTY;
-    }
-    return new EpisodeResult(total, mean, main.seconds(), main.steps(), main.meanSpeed(), main.finalX(),
-        main.finalY(), main.finalAngle(), main.maxAbsAngleDeviation(), main.minWindowSpeed2s(), main.maxDepth(),
-        main.energy(), blown);
+    return new Evaluator(p.spec(), p.experiment(), settings).withFluidVariants(main, p.params(),
+        p.experiment().seconds());
   }
 
   /** Number of fluids the scored experiment averages over (1 unless it is a robust experiment). */

@@ -64,6 +64,16 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
     } finally {
       e.release(); // the next evaluation on this thread reuses the world (a new JBox2D World costs ~0.8 MB)
     }
+    return withFluidVariants(main, params, seconds);
+  }
+
+  /**
+   * For a robust experiment, {@code main} (the episode in the settings' own fluid) combined with one episode per
+   * other fluid variant: cost and terms are the means over the variants, statistics stay {@code main}'s. For any
+   * other experiment, {@code main} itself. The GUI calls this with the episode it stepped, so its end-of-episode
+   * cost is the optimizer's.
+   */
+  public EpisodeResult withFluidVariants(EpisodeResult main, double[] params, double seconds) {
     List<ExperimentSpec.FluidVariant> variants = experiment.fluidVariants();
     if (variants.isEmpty()) {
       return main;
