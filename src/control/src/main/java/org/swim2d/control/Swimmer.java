@@ -122,11 +122,13 @@ public final class Swimmer {
           c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
       boolean reaction = c.reaction() || !legacy.contains(Legacy.REACTION_TORQUE);
       boolean passive = c.passive() && legacy.contains(Legacy.HUMAN_MOTORS);
-      double[] gains = c.feedback().values(params, offsets.get(c.block()) + c.basis().freeSlots().size());
+      int offset = offsets.get(c.block());
+      double[] gains = c.feedback().values(params, offset + c.feedbackOffset());
+      double[] pd = c.pdGains(params, offset);
       drives[i] =
           c.kind() == ControllerSpec.Kind.TRAJECTORY
               ? JointDrive.tracking(ji, joint, phase, trajectory(c, values),
-                  new PdController(c.kp(), c.kd(), legacy.contains(Legacy.PD_SIGN)), reaction, passive, gains)
+                  new PdController(pd[0], pd[1], legacy.contains(Legacy.PD_SIGN)), reaction, passive, gains)
               : JointDrive.motor(ji, joint, phase, motor(c, values, !legacy.contains(Legacy.MOTOR_CLIP)),
                   reaction, passive);
     }

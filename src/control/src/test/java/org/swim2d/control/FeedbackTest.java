@@ -140,4 +140,22 @@ class FeedbackTest {
         assertThrows(InputException.class,
             () -> CharacterLoader.load(write("\"feedback\": {\"angle\": \"x\"},"))).getMessage());
   }
+
+  @Test
+  void optimizedPdGainsAreSlotsBetweenTheBasisAndTheFeedback() throws IOException {
+    Path f = dir.resolve("fb.json");
+    Files.writeString(f, CHARACTER.replace("\"kp\": 1, \"kd\": 0, FEEDBACK",
+        "\"kp\": {\"scale\": 10, \"abs\": true}, \"kd\": 0.5, \"feedback\": {\"angle\": {\"scale\": 1}},"));
+    CharacterSpec spec = CharacterLoader.load(f);
+    assertEquals(List.of("j.c0", "j.kp", "j.feedback.angle"), spec.layout().names());
+    SwimWorld w = new SwimWorld(WorldSettings.defaults().withGravityY(0), FluidParams.water());
+    Swimmer s = Swimmer.build(w, spec, new double[] {0.2, -0.3, 1.5}, Set.of(), 0);
+    s.root().setTransform(s.root().getPosition(), 0.1f);
+    s.actuate(0);
+    // q_r = 0.2 + 1.5 * 0.1 (the root turned by 0.1, the child not: q = -0.1); kp = 10 |-0.3| = 3, kd = 0.5
+    double q = s.joint(0).getJointAngle();
+    double expected = 3 * Angles.wrap(0.2 + 1.5 * (double) 0.1f - q) - 0.5 * s.joint(0).getJointSpeed();
+    assertEquals(0.2 + 1.5 * (double) 0.1f, s.drive(0).lastTarget(), 1e-12);
+    assertEquals(expected, s.drive(0).lastTorque(), 1e-9);
+  }
 }

@@ -355,11 +355,11 @@ public final class CharacterLoader {
     if (kind == ControllerSpec.Kind.MOTOR && (c.has("kp") || c.has("kd"))) {
       throw c.error("kp and kd belong to trajectory controllers, not motors");
     }
-    double kp = kind == ControllerSpec.Kind.TRAJECTORY ? c.nonNegative("kp", Double.NaN) : 0;
-    double kd = kind == ControllerSpec.Kind.TRAJECTORY ? c.nonNegative("kd", Double.NaN) : 0;
-    if (Double.isNaN(kp) || Double.isNaN(kd)) {
+    if (kind == ControllerSpec.Kind.TRAJECTORY && !(c.has("kp") && c.has("kd"))) {
       throw c.error("a trajectory controller needs kp and kd");
     }
+    Mapping kp = kind == ControllerSpec.Kind.TRAJECTORY ? pdGain(c, "kp") : Mapping.fixedAt(0);
+    Mapping kd = kind == ControllerSpec.Kind.TRAJECTORY ? pdGain(c, "kd") : Mapping.fixedAt(0);
     FeedbackSpec feedback = FeedbackSpec.NONE;
     if (c.has("feedback")) {
       if (kind == ControllerSpec.Kind.MOTOR) {
@@ -370,6 +370,19 @@ public final class CharacterLoader {
     return new ControllerSpec(joint, kind, c.text("params", joint), basis, phaseJoint, kp, kd, maxTorque,
         c.number("phaseShift", 0), c.number("meanShift", 0), c.bool("reaction", true), c.bool("passive", false),
         feedback);
+  }
+
+  /** kp or kd: a number >= 0 (fixed) or a mapping object (optimized unless fixed; use a floor to keep it >= 0). */
+  private static Mapping pdGain(JsonNodes c, String key) {
+    JsonNodes g = c.get(key);
+    if (g.node().isObject()) {
+      Mapping m = mapping(g);
+      if (!Double.isFinite(m.scale()) || !Double.isFinite(m.offset()) || (!m.optimized() && !(m.apply(0) >= 0))) {
+        throw g.error("must be finite (and a fixed gain >= 0)");
+      }
+      return m;
+    }
+    return Mapping.fixedAt(c.nonNegative(key, 0));
   }
 
   /** {"angle": g, "rate": g, "depth": g}: each a number (fixed gain) or a mapping (optimized unless fixed). */

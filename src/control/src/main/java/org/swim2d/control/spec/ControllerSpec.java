@@ -10,8 +10,8 @@ package org.swim2d.control.spec;
  *     values (the human's left limbs reuse the right side's)
  * @param basis the trajectory's or motor's basis functions and parameter mappings
  * @param phaseJoint joint whose angle is the phase (paper section 7.3), or null for time
- * @param kp PD proportional gain, N·m/rad (trajectory only)
- * @param kd PD damping, N·m·s/rad (trajectory only)
+ * @param kp PD proportional gain, N·m/rad (trajectory only): fixed, or an optimized slot {@code kp} of the block
+ * @param kd PD damping, N·m·s/rad (trajectory only): fixed, or an optimized slot {@code kd} of the block
  * @param maxTorque motor torque limit, N·m (motor only)
  * @param phaseShift rad added to every sine term's phase (CRAWL's left limbs: pi)
  * @param meanShift fraction of the period added to every Gaussian mean, modulo the period (CRAWL: 0.5)
@@ -27,8 +27,8 @@ public record ControllerSpec(
     String block,
     BasisSpec basis,
     String phaseJoint,
-    double kp,
-    double kd,
+    Mapping kp,
+    Mapping kd,
     double maxTorque,
     double phaseShift,
     double meanShift,
@@ -41,11 +41,33 @@ public record ControllerSpec(
     }
   }
 
-  /** The optimized slots of this controller's parameter block: the basis slots, then the feedback gains. */
+  /**
+   * The optimized slots of this controller's parameter block: the basis slots, then {@code kp} and {@code kd} if
+   * optimized, then the feedback gains.
+   */
   public java.util.List<String> freeSlots() {
     java.util.List<String> s = new java.util.ArrayList<>(basis.freeSlots());
+    if (kp.optimized()) {
+      s.add("kp");
+    }
+    if (kd.optimized()) {
+      s.add("kd");
+    }
     s.addAll(feedback.freeSlots());
     return s;
+  }
+
+  /** {kp, kd} for the vector {@code x} whose block starts at {@code offset}. */
+  public double[] pdGains(double[] x, int offset) {
+    int k = offset + basis.freeSlots().size();
+    double p = kp.optimized() ? kp.apply(x[k++]) : kp.apply(0);
+    double d = kd.optimized() ? kd.apply(x[k]) : kd.apply(0);
+    return new double[] {p, d};
+  }
+
+  /** Offset of the feedback gains within the block. */
+  public int feedbackOffset() {
+    return basis.freeSlots().size() + (kp.optimized() ? 1 : 0) + (kd.optimized() ? 1 : 0);
   }
 
   public enum Kind {
