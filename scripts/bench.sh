@@ -107,7 +107,7 @@ awk -v a="$(cat "$out/e2e-restarts4-t1.wall")" -v b="$(cat "$out/e2e-restarts4-t
 echo "    optimizer overhead in one JVM (CmaesSearch timing its objective) ..." >&2
 java -cp "$jar" org.swim2d.bench.OverheadProbe tadpole highIters >"$out/overhead.txt" 2>&1
 java -cp "$jar" org.swim2d.bench.OverheadProbe humanFlyRefTraj - 300 >>"$out/overhead.txt" 2>&1
-awk -F'\t' '$1=="OVERHEAD" {printf "optimizer overhead, %s %s (%s JVM): %d evaluations, %.2f s, %.2f s in episodes -> %.2f %% of the wall time outside episodes; by CPU time of the search thread %.2f %%\n",
+awk -F'\t' '$1=="OVERHEAD" {printf "optimizer overhead, %s %s (%s JVM): %d evaluations, %.2f s, %.2f s in episodes -> %.2f %% outside episodes (%.2f %% between evaluations)\n",
   $2, $3, $4, $5, $6, $7, 100 * $8, 100 * $9}' "$out/overhead.txt"
 echo
 

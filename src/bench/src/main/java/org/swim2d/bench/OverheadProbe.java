@@ -1,7 +1,5 @@
 package org.swim2d.bench;
 
-import java.lang.management.ManagementFactory;
-import java.lang.management.ThreadMXBean;
 import java.util.Locale;
 import java.util.concurrent.atomic.AtomicLong;
 import org.swim2d.control.EpisodeSettings;
@@ -16,11 +14,13 @@ import org.swim2d.optimize.search.SearchSettings;
 /**
  * The optimizer's overhead: runs CmaesSearch on a character's experiment in this JVM and times the objective
  * calls (episodes) against the whole search. Overhead = 1 - time inside episodes / search wall time, measured on
- * the first (cold) search and on a second, warm one with the same seed; and by CPU time of the search threads
- * between their first and last evaluation (CMA-ES's own work, immune to the machine's other load).
+ * the first (cold) search and on two more, warm ones with the same seed. Also the share of the time between one
+ * evaluation's end and the next one's start (CMA-ES's own work: sampling, ranking, updating) alone, which leaves
+ * out the thread pool's start and end. Only {@code System.nanoTime} is read: thread CPU clocks are system calls
+ * costing up to ~100 us on this VM, which would swamp what is measured.
  *
  * <p>Usage: {@code OverheadProbe <character> [experiment|-] [iterations] [restarts] [threads]}; prints
- * {@code OVERHEAD character experiment run evaluations wall_s inside_s overhead_wall overhead_cpu best}.
+ * {@code OVERHEAD character experiment run evaluations wall_s inside_s overhead between_evaluations best}.
  */
 public final class OverheadProbe {
   private OverheadProbe() {}
@@ -36,37 +36,28 @@ public final class OverheadProbe {
     Evaluator evaluator = new Evaluator(spec, exp, EpisodeSettings.defaults());
     SearchSettings settings = SearchSettings.original(iterations, exp.stopCost()).withSeed(1).withRestarts(restarts)
         .withThreads(threads);
-    ThreadMXBean cpu = ManagementFactory.getThreadMXBean();
-    for (String run : new String[] {"cold", "warm"}) {
+    for (String run : new String[] {"cold", "warm", "warm"}) {
       AtomicLong inside = new AtomicLong();
-      AtomicLong insideCpu = new AtomicLong();
-      AtomicLong spanCpu = new AtomicLong();
-      ThreadLocal<long[]> span = ThreadLocal.withInitial(() -> new long[] {-1, 0}); // first entry, last exit
+      AtomicLong gaps = new AtomicLong(); // time between one evaluation's end and the next one's start
+      ThreadLocal<long[]> lastExit = ThreadLocal.withInitial(() -> new long[] {-1});
       long t0 = System.nanoTime();
       SearchResult r = new CmaesSearch(settings, spec.layout().size()).run(x -> {
-        long[] sp = span.get();
-        long c0 = cpu.getCurrentThreadCpuTime();
         long s = System.nanoTime();
+        long[] last = lastExit.get();
+        if (last[0] >= 0) {
+          gaps.addAndGet(s - last[0]);
+        }
         double c = evaluator.cost(x);
-        inside.addAndGet(System.nanoTime() - s);
-        long c1 = cpu.getCurrentThreadCpuTime();
-        insideCpu.addAndGet(c1 - c0);
-        if (sp[0] < 0) {
-          sp[0] = c0;
-        } else {
-          spanCpu.addAndGet(c1 - sp[1]); // CPU since the last exit: the CMA-ES work in between, plus this call
-        }
-        if (sp[0] == c0) {
-          spanCpu.addAndGet(c1 - c0);
-        }
-        sp[1] = c1;
+        long e = System.nanoTime();
+        inside.addAndGet(e - s);
+        last[0] = e;
         return c;
       });
       double wall = (System.nanoTime() - t0) / 1e9;
       double in = inside.get() / 1e9 / threads;
-      double cpuShare = 1 - (double) insideCpu.get() / spanCpu.get();
+      double between = gaps.get() / 1e9 / threads;
       System.out.printf(Locale.ROOT, "OVERHEAD\t%s\t%s\t%s\t%d\t%.3f\t%.3f\t%.5f\t%.5f\t%.6g%n", id, exp.name(),
-          run, r.evaluations(), wall, in, 1 - in / wall, cpuShare, r.bestCost());
+          run, r.evaluations(), wall, in, 1 - in / wall, between / wall, r.bestCost());
     }
   }
 }
