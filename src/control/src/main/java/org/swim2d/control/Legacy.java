@@ -17,28 +17,42 @@ import java.util.stream.Collectors;
  */
 public enum Legacy {
   /** 1: the PD damping term with the wrong sign (negative damping). */
-  PD_SIGN("pd-sign"),
+  PD_SIGN("pd-sign", 1, "PD damping term with the wrong sign (negative damping)"),
   /** 2: joints marked in the character file apply the same-sign torque to both bodies (no reaction). */
-  REACTION_TORQUE("reaction-torque"),
+  REACTION_TORQUE("reaction-torque", 2, "marked joints torque both bodies the same way (no reaction)"),
   /** 3: torque motors clip only from above. */
-  MOTOR_CLIP("motor-clip"),
+  MOTOR_CLIP("motor-clip", 3, "torque motors clip only from above"),
   /** 4: the torque-motor humans never apply their motors (passive ragdolls). */
-  HUMAN_MOTORS("human-motors"),
+  HUMAN_MOTORS("human-motors", 4, "the torque-motor humans never apply their motors"),
   /** 5: the human's elbow, hip and knee joints created twice, anchored at the midpoint of the segment centres. */
-  DUPLICATE_JOINTS("duplicate-joints"),
+  DUPLICATE_JOINTS("duplicate-joints", 5, "human elbow, hip and knee joints created twice, mid-anchored"),
   /** 6: no half-cycle offset between CRAWL's left and right limbs. */
-  CRAWL_OFFSET("crawl-offset"),
+  CRAWL_OFFSET("crawl-offset", 6, "no half-cycle offset between CRAWL's left and right limbs"),
   /** 7: orientation deviation from a sign-keeping remainder, in [0, 2 pi). */
-  ORIENTATION_WRAP("orientation-wrap"),
+  ORIENTATION_WRAP("orientation-wrap", 7, "orientation deviation from a sign-keeping remainder, [0, 2 pi)"),
   /** 8: energy of PD characters as |sum of signed torques| instead of sum of |tau_j|. */
-  ENERGY_SUM("energy-sum"),
+  ENERGY_SUM("energy-sum", 8, "PD energy as |sum of signed torques| instead of sum of |tau|"),
   /** 9: statistics sample the root velocity before each world step (one step behind the cost). */
-  STATISTICS("statistics");
+  STATISTICS("statistics", 9, "statistics sample the velocity one step behind the cost");
 
   private final String id;
+  private final int correction;
+  private final String description;
 
-  Legacy(String id) {
+  Legacy(String id, int correction, String description) {
     this.id = id;
+    this.correction = correction;
+    this.description = description;
+  }
+
+  /** The number of the correction in original-facts.md section 0 that this switch undoes. */
+  public int correction() {
+    return correction;
+  }
+
+  /** What the switch puts back, in one line. */
+  public String description() {
+    return description;
   }
 
   /** The switch's name on the command line and in character files. */

@@ -115,4 +115,27 @@ class HudCostTest {
       assertEquals(expected, hud.atEnd().cost(), 0.0, file.toString());
     }
   }
+
+  /** Legacy switches ticked in the window rebuild the episode with them: its end cost is evaluate --legacy's. */
+  @org.junit.jupiter.api.Test
+  void legacySwitchesTickedInTheWindowGiveEvaluatesCost() throws Exception {
+    Path file = TestFiles.paths().params().resolve("tadpole.csv");
+    TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "tadpole", file.toString(), "--json", "--legacy",
+        "pd-sign");
+    assertEquals(0, cli.status(), cli.err());
+    double expected = new ObjectMapper().readTree(cli.out()).get("cost").asDouble();
+    SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
+    assertTrue(app.openParameters(file), app.lastError());
+    app.setPaused(true);
+    app.stepOnce();
+    app.setLegacy(java.util.Set.of(org.swim2d.control.Legacy.PD_SIGN));
+    assertEquals(0, app.simulation().episode().steps(), "a legacy change starts the episode again");
+    for (int k = 0; k < 600; k++) {
+      app.stepOnce();
+    }
+    assertEquals(expected, app.simulation().hud().atEnd().cost(), 0.0);
+    TestFiles.Run corrected = TestFiles.swimOptimize("evaluate", "tadpole", file.toString(), "--json");
+    double plain = new ObjectMapper().readTree(corrected.out()).get("cost").asDouble();
+    assertTrue(Math.abs(plain - expected) > 1e-6, "the switch matters here: " + plain + " vs " + expected);
+  }
 }

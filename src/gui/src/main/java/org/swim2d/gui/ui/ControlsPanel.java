@@ -18,6 +18,7 @@ import javax.swing.JPanel;
 import javax.swing.JSpinner;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import org.swim2d.control.Legacy;
 import org.swim2d.gui.scene.Scene;
 import org.swim2d.gui.sim.PlaybackClock;
 import org.swim2d.gui.view.DrawOptions;
@@ -51,6 +52,7 @@ public final class ControlsPanel extends JPanel {
   private final JCheckBox warm = new JCheckBox("Warm starting");
   private final JCheckBox continuous = new JCheckBox("Continuous collision");
   private final java.util.Map<JCheckBox, Supplier<Boolean>> drawBoxes = new java.util.LinkedHashMap<>();
+  private final java.util.Map<Legacy, JCheckBox> legacyBoxes = new java.util.EnumMap<>(Legacy.class);
   private boolean syncing;
 
   public ControlsPanel(SwimApp app, JPanel optimize) {
@@ -193,7 +195,38 @@ public final class ControlsPanel extends JPanel {
     loop.setToolTipText("Start the episode again when it reaches the experiment's length");
     loop.addActionListener(e -> app.setLoop(loop.isSelected()));
     s.add(loop, null);
+    s.add(new JLabel("Legacy: the original's defects (restarts the episode)"), null);
+    JCheckBox[] row = new JCheckBox[2];
+    int k = 0;
+    for (Legacy l : Legacy.values()) {
+      JCheckBox box = new JCheckBox(l.id());
+      box.setToolTipText("(" + l.correction() + ") " + l.description() + "; --legacy " + l.id());
+      box.addActionListener(e -> pushLegacy());
+      legacyBoxes.put(l, box);
+      row[k++] = box;
+      if (k == row.length) {
+        s.row(row);
+        row = new JCheckBox[2];
+        k = 0;
+      }
+    }
+    if (k > 0) {
+      s.row(java.util.Arrays.copyOf(row, k));
+    }
     return s;
+  }
+
+  private void pushLegacy() {
+    if (syncing) {
+      return;
+    }
+    java.util.Set<Legacy> on = java.util.EnumSet.noneOf(Legacy.class);
+    legacyBoxes.forEach((l, box) -> {
+      if (box.isSelected()) {
+        on.add(l);
+      }
+    });
+    app.setLegacy(on);
   }
 
   private void pushWorld() {
@@ -319,6 +352,7 @@ public final class ControlsPanel extends JPanel {
       positionIterations.setValue(w.positionIterations());
       warm.setSelected(w.warmStarting());
       continuous.setSelected(w.continuousCollision());
+      legacyBoxes.forEach((l, box) -> box.setSelected(app.legacy().contains(l)));
     } finally {
       syncing = false;
     }

@@ -11,6 +11,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import javax.swing.JOptionPane;
 import org.jbox2d.common.Vec2;
 import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.Legacy;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.gui.record.Recorder;
 import org.swim2d.gui.scene.CameraHint;
@@ -356,6 +357,22 @@ public final class SwimApp {
   public void setWorld(WorldSettings w) {
     world = w;
     sim.setWorldSettings(w);
+    fire();
+  }
+
+  /** The legacy switches the scene runs with (the file's record, or what the user ticked). */
+  public java.util.Set<Legacy> legacy() {
+    return legacy;
+  }
+
+  /**
+   * Runs the scene with these legacy switches (the original's defects, docs/architecture.md): they change how the
+   * characters are built, so the episode starts again.
+   */
+  public void setLegacy(java.util.Set<Legacy> switches) {
+    legacy = java.util.Set.copyOf(switches);
+    sim = new Simulation(sim.scene(), settings(), reference);
+    clock.clear();
     fire();
   }
 

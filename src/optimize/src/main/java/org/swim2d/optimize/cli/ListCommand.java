@@ -2,9 +2,7 @@ package org.swim2d.optimize.cli;
 
 import java.io.PrintWriter;
 import java.util.ArrayList;
-import java.util.EnumMap;
 import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
 import org.swim2d.control.InputException;
 import org.swim2d.control.Legacy;
@@ -27,21 +25,6 @@ import picocli.CommandLine.Spec;
         + "speed, displacement, energy and orientation terms, episode seconds, CMA-ES iteration cap, "
         + "description), then the legacy switches of --legacy."})
 final class ListCommand implements Callable<Integer> {
-  /** One line per switch; the numbers are the corrections of original-facts.md section 0. */
-  static final Map<Legacy, String> LEGACY = new EnumMap<>(Legacy.class);
-
-  static {
-    LEGACY.put(Legacy.PD_SIGN, "(1) PD damping term with the wrong sign (negative damping)");
-    LEGACY.put(Legacy.REACTION_TORQUE, "(2) marked joints torque both bodies the same way (no reaction)");
-    LEGACY.put(Legacy.MOTOR_CLIP, "(3) torque motors clip only from above");
-    LEGACY.put(Legacy.HUMAN_MOTORS, "(4) the torque-motor humans never apply their motors");
-    LEGACY.put(Legacy.DUPLICATE_JOINTS, "(5) human elbow, hip and knee joints created twice, mid-anchored");
-    LEGACY.put(Legacy.CRAWL_OFFSET, "(6) no half-cycle offset between CRAWL's left and right limbs");
-    LEGACY.put(Legacy.ORIENTATION_WRAP, "(7) orientation deviation from a sign-keeping remainder, [0, 2 pi)");
-    LEGACY.put(Legacy.ENERGY_SUM, "(8) PD energy as |sum of signed torques| instead of sum of |tau|");
-    LEGACY.put(Legacy.STATISTICS, "(9) statistics sample the velocity one step behind the cost");
-  }
-
   @Spec CommandSpec spec;
 
   @Mixin DebugOption debug;
@@ -78,7 +61,7 @@ final class ListCommand implements Callable<Integer> {
     out.println();
     out.println("Legacy switches (--legacy a,b or --legacy all; default none):");
     for (Legacy l : Legacy.values()) {
-      out.printf("  %-18s %s%n", l.id(), LEGACY.getOrDefault(l, ""));
+      out.printf("  %-18s (%d) %s%n", l.id(), l.correction(), l.description());
     }
     out.flush();
     return 0;
