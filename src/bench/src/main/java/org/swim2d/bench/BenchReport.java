@@ -58,10 +58,12 @@ public final class BenchReport {
       if (r == null) {
         continue;
       }
-      System.out.printf(Locale.ROOT, "%-16s episode p10-p90 %s, bare %s; JBox2D on the episode's own trajectory "
-              + "(replay, quiet broad phase) %.3f ms -> episode / replay %.2f; bare on the quiet broad phase %.3f ms"
-              + " -> episode / it %.2f; controllers %.3f ms; %d rounds%n",
-          c.id, range(medians.get(c.id + "/episode")), range(medians.get(c.id + "/bare")),
+      double[] ep = medians.get(c.id + "/episode");
+      double[] bare = medians.get(c.id + "/bare");
+      System.out.printf(Locale.ROOT, "%-16s episode p10-p90 %s, bare %s (least disturbed, p10 / p10: %.2f); JBox2D"
+              + " on the episode's own trajectory (replay, quiet broad phase) %.3f ms -> episode / replay %.2f; bare"
+              + " on the quiet broad phase %.3f ms -> episode / it %.2f; controllers %.3f ms; %d rounds%n",
+          c.id, range(ep), range(bare), ep[1] / bare[1],
           medians.get(c.id + "/replayQuiet")[0], r[2], medians.get(c.id + "/bareQuiet")[0], r[1],
           medians.get(c.id + "/control")[0], (int) r[3]);
     }

@@ -9,7 +9,7 @@ import java.util.function.DoubleSupplier;
 /**
  * Episode, bare JBox2D, fluid-only and controllers-only times of each case, measured interleaved in one warm JVM
  * (the machine is noisy, so both sides of every ratio share the same moments): each round runs a batch of each
- * variant in a rotating order and times every episode alone. Prints medians over all episodes and the median
+ * variant (4 episodes each) in a rotating order and times every episode alone. Prints medians over all episodes and the median
  * over rounds of the round's episode / bare ratio.
  *
  * <p>Variants per case, each one episode's worth:
@@ -85,7 +85,7 @@ public final class Interleaved {
       samples.add(new ArrayList<>());
     }
     List<double[]> roundRatios = new ArrayList<>();
-    runRounds(variants, seconds * 2 / 3, 10, (round, perVariant) -> {
+    runRounds(variants, seconds * 2 / 3, 4, (round, perVariant) -> {
       for (int v = 0; v < variants.length; v++) {
         for (double t : perVariant[v]) {
           samples.get(v).add(t);
