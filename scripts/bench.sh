@@ -111,20 +111,32 @@ awk -F'\t' '$1=="OVERHEAD" {printf "optimizer overhead, %s %s (%s JVM): %d evalu
   $2, $3, $4, $5, $6, $7, 100 * $8, 100 * $9}' "$out/overhead.txt"
 echo
 
-echo "3/3 outside check: evaluate --seconds 3601 minus --seconds 1801, fresh JVMs, 3 rounds ..." >&2
-for round in 1 2 3; do
+echo "3/3 outside check: evaluate --seconds 3601 minus --seconds 1801, fresh JVMs, 5 rounds ..." >&2
+# wall (date) and CPU (user + sys, GNU time) of each command; CPU is steadier on a shared machine.
+one() {
+  local name=$1
+  shift
+  local t0 t1
+  t0=$(now)
+  /usr/bin/time -f "%U %S" -o "$out/time.tmp" "$@" >"$out/$name.log" 2>&1
+  t1=$(now)
+  echo "$(secs "$t0" "$t1") $(awk '{printf "%.2f", $1 + $2}' "$out/time.tmp")" >>"$out/$name.txt"
+}
+for round in 1 2 3 4 5; do
   for s in 3601 1801; do
-    t0=$(now); java -jar "$opt" evaluate tadpole params/tadpole.csv --seconds "$s" >"$out/outside-eval-$s.log" 2>&1; t1=$(now)
-    secs "$t0" "$t1" >>"$out/outside-eval-$s.txt"; echo >>"$out/outside-eval-$s.txt"
-    t0=$(now); java "${props[@]}" -cp "$jar" org.swim2d.bench.BareSteps tadpole "$s" >"$out/outside-bare-$s.log" 2>&1; t1=$(now)
-    secs "$t0" "$t1" >>"$out/outside-bare-$s.txt"; echo >>"$out/outside-bare-$s.txt"
+    one "outside-eval-$s" java -jar "$opt" evaluate tadpole params/tadpole.csv --seconds "$s"
+    one "outside-bare-$s" java "${props[@]}" -cp "$jar" org.swim2d.bench.BareSteps tadpole "$s"
   done
 done
-e1=$(grep . "$out/outside-eval-3601.txt" | median); e0=$(grep . "$out/outside-eval-1801.txt" | median)
-b1=$(grep . "$out/outside-bare-3601.txt" | median); b0=$(grep . "$out/outside-bare-1801.txt" | median)
-awk -v e1="$e1" -v e0="$e0" -v b1="$b1" -v b0="$b0" 'BEGIN {
-  steps = 108000
-  printf "evaluate tadpole: %.2f s (3601 s) - %.2f s (1801 s) = %.2f s for 1800 s = %d steps: %.2f us/step\n", e1, e0, e1 - e0, steps, (e1 - e0) / steps * 1e6
-  printf "bare JBox2D:      %.2f s (3601 s) - %.2f s (1801 s) = %.2f s: %.2f us/step\n", b1, b0, b1 - b0, (b1 - b0) / steps * 1e6
-  printf "outside ratio evaluate / bare: %.2f (medians of 3 rounds)\n", (e1 - e0) / (b1 - b0) }'
+col() { awk -v c="$2" '{print $c}' "$out/$1.txt" | median; }
+for c in 1 2; do
+  what=$([ "$c" = 1 ] && echo wall || echo CPU)
+  awk -v w="$what" -v e1="$(col outside-eval-3601 $c)" -v e0="$(col outside-eval-1801 $c)" \
+      -v b1="$(col outside-bare-3601 $c)" -v b0="$(col outside-bare-1801 $c)" 'BEGIN {
+    steps = 108000
+    printf "%s: evaluate tadpole %.2f s (3601 s) - %.2f s (1801 s) = %.2f s for %d steps (%.2f us/step); bare JBox2D %.2f - %.2f = %.2f s (%.2f us/step); ratio %.2f\n",
+      w, e1, e0, e1 - e0, steps, (e1 - e0) / steps * 1e6, b1, b0, b1 - b0, (b1 - b0) / steps * 1e6, (e1 - e0) / (b1 - b0) }'
+done
+echo "(medians of 5 rounds; over the hour the tadpole dives to ~50 m, wholly wet, unlike the 10-s episodes)"
+java "${props[@]}" -cp "$jar" org.swim2d.bench.LongRun tadpole 3601 3 2>&1 | grep -v '^LONG' | tee "$out/longrun.txt"
 echo "(all output in $out)"

@@ -34,10 +34,14 @@ public final class Replay {
 
   /** Records the forces of one episode of {@code f}; the replay world uses the quiet or the stock broad phase. */
   public static Replay record(BenchCase.Fixture f, boolean quiet) {
+    return record(f, quiet, f.steps());
+  }
+
+  /** As {@link #record(BenchCase.Fixture, boolean)} for an episode of {@code steps} steps. */
+  public static Replay record(BenchCase.Fixture f, boolean quiet, int steps) {
     Episode e = f.evaluator().newEpisode(f.params());
     Swimmer s = e.swimmer();
     int n = s.bodyCount();
-    int steps = f.steps();
     float[] forces = new float[steps * n * 3];
     boolean[] awake = new boolean[steps * n];
     int[] k = {0};
@@ -65,6 +69,7 @@ public final class Replay {
     for (int i = 0; i < n; i++) {
       h = hash(h, s.body(i));
     }
+    e.release();
     return new Replay(f, quiet, forces, awake, n, steps, h);
   }
 
