@@ -21,7 +21,8 @@ class CharacterFilesTest {
   void everyOriginalIdAndTheNewCreatureIsShipped() {
     assertEquals(
         List.of("fish", "humanCrawl", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly", "humanFlyPolyTraj",
-            "humanFlyRefTraj", "humanFlyTimePhase", "paddle", "tadpole", "tadpoleGaussMotor", "tadpoleSineMotor"),
+            "humanFlyRefTraj", "humanFlySwim", "humanFlyTimePhase", "paddle", "tadpole", "tadpoleGaussMotor",
+            "tadpoleSineMotor"),
         TestCharacters.library().ids());
   }
 
@@ -33,7 +34,8 @@ class CharacterFilesTest {
     "humanCrawl, 35, 10, 9, 1",
     "humanFlyRefTraj, 16, 10, 9, 1",
     "humanCrawlRefTraj, 16, 10, 9, 1",
-    "humanCrawlSwim, 20, 10, 9, 1",
+    "humanCrawlSwim, 41, 10, 9, 1",
+    "humanFlySwim, 41, 10, 9, 1",
     "fish, 12, 5, 4, 2"
   })
   void dimensionsBodiesJointsAndExperiments(String id, int dims, int bodies, int joints, int experiments) {
