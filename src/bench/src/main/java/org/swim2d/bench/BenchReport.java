@@ -22,7 +22,7 @@ public final class BenchReport {
 
   public static void main(String[] args) throws IOException {
     Map<String, double[]> medians = new HashMap<>(); // case/variant -> median, p10, p90, n
-    Map<String, double[]> ratios = new HashMap<>(); // case -> episode/bare, episode/bareQuiet, episode/replayQuiet
+    Map<String, double[]> ratios = new HashMap<>(); // case -> episode/bare, steps only, episode/replayQuiet, rounds
     for (String line : Files.readAllLines(Paths.get(args[0]))) {
       String[] f = line.split("\t");
       if (f[0].equals("RESULT")) {
@@ -33,21 +33,21 @@ public final class BenchReport {
     }
     Map<String, double[]> jmh = readJmh(Paths.get(args[1])); // method/case -> score, alloc B/op
 
-    System.out.println("| character | steps | episode ms | bare ms | ratio | fluid-only ms | original ms "
-        + "| orig / episode | alloc B/step |");
-    System.out.println("|---|---|---|---|---|---|---|---|---|");
+    System.out.println("| character | steps | episode ms | bare ms | ratio | ratio, steps only | fluid-only ms "
+        + "| original ms | orig / episode | alloc B/step |");
+    System.out.println("|---|---|---|---|---|---|---|---|---|---|");
     for (BenchCase c : BenchCase.values()) {
       double[] ep = medians.get(c.id + "/episode");
       double[] bare = medians.get(c.id + "/bare");
       double[] fluid = medians.get(c.id + "/fluid");
       double[] r = ratios.get(c.id);
       if (ep == null || bare == null || fluid == null || r == null) {
-        System.out.printf(Locale.ROOT, "| %s | %d | (not measured) | | | | %.2f | | |%n", c.id, c.steps,
+        System.out.printf(Locale.ROOT, "| %s | %d | (not measured) | | | | | %.2f | | |%n", c.id, c.steps,
             c.originalMs);
         continue;
       }
-      System.out.printf(Locale.ROOT, "| %s | %d | %.3f | %.3f | %.2f | %.3f | %.2f | %.2f | %s |%n", c.id, c.steps,
-          ep[0], bare[0], r[0], fluid[0], c.originalMs, c.originalMs / ep[0],
+      System.out.printf(Locale.ROOT, "| %s | %d | %.3f | %.3f | %.2f | %.2f | %.3f | %.2f | %.2f | %s |%n", c.id,
+          c.steps, ep[0], bare[0], r[0], r[1], fluid[0], c.originalMs, c.originalMs / ep[0],
           alloc(jmh, "episodeStep", c));
     }
     System.out.println();
@@ -60,12 +60,12 @@ public final class BenchReport {
       }
       double[] ep = medians.get(c.id + "/episode");
       double[] bare = medians.get(c.id + "/bare");
-      System.out.printf(Locale.ROOT, "%-16s episode p10-p90 %s, bare %s (least disturbed, p10 / p10: %.2f); JBox2D"
-              + " on the episode's own trajectory (replay, quiet broad phase) %.3f ms -> episode / replay %.2f; bare"
-              + " on the quiet broad phase %.3f ms -> episode / it %.2f; controllers %.3f ms; %d rounds%n",
-          c.id, range(ep), range(bare), ep[1] / bare[1],
-          medians.get(c.id + "/replayQuiet")[0], r[2], medians.get(c.id + "/bareQuiet")[0], r[1],
-          medians.get(c.id + "/control")[0], (int) r[3]);
+      System.out.printf(Locale.ROOT, "%-16s episode p10-p90 %s, bare %s (least disturbed, p10 / p10: %.2f); steps"
+              + " only %.3f vs %.3f ms; JBox2D on the episode's own trajectory %.3f ms (stock broad phase %.3f) ->"
+              + " episode / it %.2f; controllers %.3f ms; %d rounds%n",
+          c.id, range(ep), range(bare), ep[1] / bare[1], medians.get(c.id + "/episodeSteps")[0],
+          medians.get(c.id + "/bareSteps")[0], medians.get(c.id + "/replayQuiet")[0],
+          medians.get(c.id + "/replay")[0], r[2], medians.get(c.id + "/control")[0], (int) r[3]);
     }
     System.out.println();
     System.out.println("Allocation (JMH -prof gc, gc.alloc.rate.norm): per step in the steady state"

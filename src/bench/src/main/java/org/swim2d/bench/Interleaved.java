@@ -5,6 +5,9 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.DoubleSupplier;
+import org.swim2d.control.Episode;
+import org.swim2d.control.SwimStatistics;
+import org.swim2d.optimize.cost.CostFunction;
 
 /**
  * Episode, bare JBox2D, fluid-only and controllers-only times of each case, measured interleaved in one warm JVM
@@ -17,7 +20,7 @@ import java.util.function.DoubleSupplier;
  *   <li>{@code episode}: {@code Evaluator.evaluate(x)}: build, steps with fluid, controllers, cost and statistics;
  *   <li>{@code bare}: the same bodies and joints in plain JBox2D, built and stepped as many steps (they fall
  *       freely: there is no fluid);
- *   <li>{@code bareQuiet}: the same on swim2d's {@code QuietBroadPhase}, as the episode's world is;
+ *   <li>{@code episodeSteps}, {@code bareSteps}: the same two, timing only the steps (not the build);
  *   <li>{@code replay}: stock JBox2D moving the same bodies along the episode's own trajectory ({@link Replay});
  *   <li>{@code replayQuiet}: the same on the quiet broad phase: JBox2D's share of the episode itself;
  *   <li>{@code fluid}: {@code FluidController.apply()} as many times, on 20 states spread over the episode;
@@ -25,7 +28,7 @@ import java.util.function.DoubleSupplier;
  * </ul>
  *
  * <p>Usage: {@code Interleaved [seconds-per-case] [case...]}; output lines {@code RESULT case variant median_ms
- * p10_ms p90_ms n} and {@code RATIO case episode/bare episode/bareQuiet episode/replayQuiet rounds}.
+ * p10_ms p90_ms n} and {@code RATIO case episode/bare episodeSteps/bareSteps episode/replayQuiet rounds}.
  */
 public final class Interleaved {
   private static volatile double sink;
@@ -55,27 +58,41 @@ public final class Interleaved {
     if (!replay.matches() || !replayQuiet.matches()) {
       throw new IllegalStateException(c.id + ": the replay does not reproduce the episode");
     }
-    String[] names = {"episode", "bare", "bareQuiet", "replay", "replayQuiet", "fluid", "control"};
-    DoubleSupplier[] variants = {
-        () -> f.evaluator().evaluate(f.params()).cost(),
-        () -> f.bare().run(steps),
-        () -> f.bareQuiet().run(steps),
-        () -> replay.run(),
-        () -> replayQuiet.run(),
+    String[] names = {"episode", "bare", "episodeSteps", "bareSteps", "replay", "replayQuiet", "fluid", "control"};
+    Timed[] variants = {
+        () -> timed(() -> f.evaluator().evaluate(f.params()).cost()),
+        () -> timed(() -> f.bare().run(steps)),
         () -> {
+          Episode e = f.evaluator().newEpisode(f.params());
+          e.observe(new CostFunction(f.experiment())).observe(new SwimStatistics());
+          long t0 = System.nanoTime();
+          e.run(steps);
+          long t = System.nanoTime() - t0;
+          e.release();
+          return t;
+        },
+        () -> {
+          BareWorld w = f.bare();
+          long t0 = System.nanoTime();
+          sink += w.run(steps);
+          return System.nanoTime() - t0;
+        },
+        () -> timed(replay::run),
+        () -> timed(replayQuiet::run),
+        () -> timed(() -> {
           double s = 0;
           for (int i = 0; i < steps; i++) {
             s += snaps.fluid();
           }
           return s;
-        },
-        () -> {
+        }),
+        () -> timed(() -> {
           double s = 0;
           for (int i = 0; i < steps; i++) {
             s += snaps.actuate();
           }
           return s;
-        }};
+        })};
     System.err.printf(Locale.ROOT, "%s: %d steps, params from %s%n", c.id, steps, f.paramsSource());
 
     // Warm-up: a third of the time, interleaved the same way.
@@ -92,8 +109,8 @@ public final class Interleaved {
         }
       }
       double ep = median(perVariant[0]);
-      roundRatios.add(new double[] {ep / median(perVariant[1]), ep / median(perVariant[2]),
-          ep / median(perVariant[4])});
+      roundRatios.add(new double[] {ep / median(perVariant[1]), median(perVariant[2]) / median(perVariant[3]),
+          ep / median(perVariant[5])});
     });
     for (int v = 0; v < variants.length; v++) {
       double[] s = samples.get(v).stream().mapToDouble(Double::doubleValue).toArray();
@@ -112,7 +129,18 @@ public final class Interleaved {
     void accept(int round, double[][] perVariantMs);
   }
 
-  private static void runRounds(DoubleSupplier[] variants, double seconds, int batch, RoundSink sink) {
+  /** One run of a variant; returns the nanoseconds of the part it times. */
+  interface Timed {
+    long run();
+  }
+
+  private static long timed(DoubleSupplier work) {
+    long t0 = System.nanoTime();
+    sink += work.getAsDouble();
+    return System.nanoTime() - t0;
+  }
+
+  private static void runRounds(Timed[] variants, double seconds, int batch, RoundSink sink) {
     long end = System.nanoTime() + (long) (seconds * 1e9);
     int round = 0;
     while (System.nanoTime() < end || round < 3) {
@@ -120,9 +148,7 @@ public final class Interleaved {
       for (int i = 0; i < variants.length; i++) {
         int v = (i + round) % variants.length; // rotate who goes first
         for (int b = 0; b < batch; b++) {
-          long t0 = System.nanoTime();
-          Interleaved.sink += variants[v].getAsDouble();
-          times[v][b] = (System.nanoTime() - t0) / 1e6;
+          times[v][b] = variants[v].run() / 1e6;
         }
       }
       if (sink != null) {
