@@ -26,7 +26,8 @@ import org.jbox2d.dynamics.Fixture;
  * Polygons are clipped exactly; circles get the exact circular-segment buoyancy and drag on 16 chords of their
  * wet arc. Only dynamic, active bodies feel the fluid. {@link #apply()} allocates nothing (arrays grow only in
  * {@link #add} or when a fixture was added to a body after it was registered), computes in double and applies
- * float forces. What it applied stays readable until the next call, for drawing and tests.
+ * float forces. What it applied stays readable until the next call, for drawing and tests (unless recording is
+ * switched off).
  *
  * @implNote Not thread-safe; one controller per world.
  */
@@ -36,6 +37,7 @@ public final class FluidController {
   private static final int MAX_SAMPLES = 2 * (MAX_CHAIN - 1);
 
   private FluidParams params;
+  private boolean recording = true;
   private Body[] bodies = new Body[8];
   private int bodyCount;
 
@@ -65,6 +67,19 @@ public final class FluidController {
   /** Replaces the fluid; takes effect at the next {@link #apply()} (the GUI changes it live). */
   public void setParams(FluidParams p) {
     params = Objects.requireNonNull(p, "params");
+  }
+
+  /**
+   * Whether {@link #apply()} keeps what it applied (pieces, drag and lift samples) for reading afterwards; on by
+   * default. Off changes no force, only leaves the record empty: the optimizer's evaluations, which never read
+   * it, save the copying (about a tenth of the fluid's time).
+   */
+  public void setRecording(boolean on) {
+    recording = on;
+  }
+
+  public boolean recording() {
+    return recording;
   }
 
   /** Registers a body with the fluid; adding a body twice has no further effect. */
@@ -169,9 +184,11 @@ public final class FluidController {
     }
 
     // No-ops unless a fixture was added to a body after it was registered.
-    pieces.ensureRoom(1, m);
-    drag.ensureRoom(2 * (m - 1));
-    lift.ensureRoom(2 * (m - 1));
+    if (recording) {
+      pieces.ensureRoom(1, m);
+      drag.ensureRoom(2 * (m - 1));
+      lift.ensureRoom(2 * (m - 1));
+    }
     // Velocity of each chain point relative to the fluid, v_body + w x (p - c) - flow, once per point although
     // the two edges meeting there both sample it (applying forces leaves the body's velocities as they are).
     Vec2 linear = body.getLinearVelocity();
@@ -194,8 +211,10 @@ public final class FluidController {
       force.set(0, buoyancy);
       body.applyForce(force, point);
     }
-    int outline = Submerged.isClosed(chainX, chainY, m) ? m - 1 : m;
-    pieces.add(body, fixture, chainX, chainY, outline, area, cx, cy, buoyancy);
+    if (recording) {
+      int outline = Submerged.isClosed(chainX, chainY, m) ? m - 1 : m;
+      pieces.add(body, fixture, chainX, chainY, outline, area, cx, cy, buoyancy);
+    }
   }
 
   /**
@@ -241,7 +260,9 @@ public final class FluidController {
     point.set(sx, sy);
     force.set(fx, fy);
     body.applyForce(force, point);
-    drag.add(sx, sy, fx, fy);
+    if (recording) {
+      drag.add(sx, sy, fx, fy);
+    }
 
     if (fluid.liftCoefficient() > 0) {
       double ux = vx / speed;
@@ -253,7 +274,9 @@ public final class FluidController {
       float ly = (float) (ux * liftMagnitude);
       force.set(lx, ly);
       body.applyForce(force, point);
-      lift.add(sx, sy, lx, ly);
+      if (recording) {
+        lift.add(sx, sy, lx, ly);
+      }
     }
   }
 

@@ -34,6 +34,7 @@ public final class SwimWorld {
   private long steps;
   private double time;
   private boolean released;
+  private double dt; // settings.dt(), kept: the episode asks for it several times a step
 
   public SwimWorld(WorldSettings settings, FluidParams fluid) {
     this.settings = Objects.requireNonNull(settings, "settings");
@@ -80,6 +81,7 @@ public final class SwimWorld {
   /** Replaces the settings; gravity and sleeping change now, the rest at the next {@link #stepWorld()}. */
   public void setSettings(WorldSettings s) {
     settings = Objects.requireNonNull(s, "settings");
+    dt = s.dt();
     world.setGravity(gravity.set(0, (float) s.gravityY()));
     world.setAllowSleep(s.allowSleep());
     world.setWarmStarting(s.warmStarting());
@@ -88,7 +90,7 @@ public final class SwimWorld {
 
   /** The time step, s. */
   public double dt() {
-    return settings.dt();
+    return dt;
   }
 
   /** World steps taken so far. */
@@ -142,7 +144,6 @@ public final class SwimWorld {
     world.setAllowSleep(s.allowSleep());
     world.setWarmStarting(s.warmStarting());
     world.setContinuousPhysics(s.continuousCollision());
-    double dt = s.dt();
     world.step((float) dt, s.velocityIterations(), s.positionIterations());
     steps++;
     time += dt;

@@ -53,6 +53,9 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
    */
   public EpisodeResult evaluate(double[] params, double seconds, List<StepObserver> extra) {
     Episode e = newEpisode(params);
+    if (extra.isEmpty()) {
+      e.world().fluid().setRecording(false); // only observers could read the fluid's record of the last step
+    }
     CostFunction cost = new CostFunction(experiment);
     SwimStatistics stats = new SwimStatistics();
     e.observe(cost).observe(stats);
