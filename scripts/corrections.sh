@@ -7,6 +7,7 @@
 #
 #   scripts/corrections.sh                 # everything (about 25 minutes on 2 idle cores)
 #   SEEDS="1 2 3" scripts/corrections.sh   # fewer seeds
+# A second call runs only what is missing (a run counts once its eval.json exists); FRESH=1 starts over.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
@@ -59,6 +60,7 @@ run_one() { # character experiment legacy seed
 export -f run_one
 export OUT OPT
 
+[[ -n "${FRESH:-}" ]] && rm -rf "$OUT"
 mkdir -p "$OUT"
 {
   echo "$PAIRS" | while read -r c e l; do
@@ -69,8 +71,8 @@ mkdir -p "$OUT"
         mkdir -p "$OUT/${c}_$e.legacy-$l"
         rm -rf "$OUT/${c}_$e.legacy-$l/seed$s"
         cp -r "$PAPER/${c}_$e.legacy-$l/seed$s" "$OUT/${c}_$e.legacy-$l/seed$s"
-      else
-        echo "$c $e $l $s"
+      elif [[ ! -f "$OUT/${c}_$e.legacy-$l/seed$s/eval.json" ]]; then
+        echo "$c $e $l $s" # runs finished by an earlier call are kept (the runs are deterministic)
       fi
     done
     for s in $SEEDS; do
