@@ -23,7 +23,8 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class InterruptResumeTest {
   private static final ObjectMapper JSON = new ObjectMapper();
-  private static final String[] RUN = {"paddle", "speed2", "--iterations", "30", "--restarts", "5", "--seed", "9",
+  // Long enough (5 x 200 generations, ~1.5 s each) that the run is still going well after its first checkpoint.
+  private static final String[] RUN = {"paddle", "speed2", "--iterations", "200", "--restarts", "5", "--seed", "9",
       "--threads", "1", "--quiet"};
 
   @TempDir Path tmp;
