@@ -1,9 +1,6 @@
 package org.swim2d.bench;
 
 import java.util.List;
-import org.jbox2d.collision.shapes.CircleShape;
-import org.jbox2d.collision.shapes.PolygonShape;
-import org.jbox2d.collision.shapes.Shape;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
@@ -13,11 +10,11 @@ import org.jbox2d.dynamics.World;
 import org.jbox2d.dynamics.joints.RevoluteJointDef;
 import org.jbox2d.pooling.normal.DefaultWorldPool;
 import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.JBox2DShapes;
 import org.swim2d.control.spec.BodySpec;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.JointSpec;
 import org.swim2d.control.spec.Point;
-import org.swim2d.control.spec.ShapeSpec;
 import org.swim2d.physics.QuietBroadPhase;
 import org.swim2d.physics.WorldSettings;
 
@@ -85,7 +82,7 @@ public final class BareWorld {
       def.angle = (float) b.angle();
       Body body = world.createBody(def);
       FixtureDef fixture = new FixtureDef();
-      fixture.shape = shape(b.shape());
+      fixture.shape = JBox2DShapes.of(b.shape());
       fixture.density = (float) b.density();
       fixture.friction = 0.2f;
       fixture.restitution = 0;
@@ -110,27 +107,6 @@ public final class BareWorld {
       }
     }
     return new BareWorld(world, bodies, ws);
-  }
-
-  private static Shape shape(ShapeSpec s) {
-    if (s instanceof ShapeSpec.Box b) {
-      PolygonShape p = new PolygonShape();
-      p.setAsBox((float) (b.width() / 2), (float) (b.height() / 2));
-      return p;
-    }
-    if (s instanceof ShapeSpec.Circle c) {
-      CircleShape circle = new CircleShape();
-      circle.m_radius = (float) c.radius();
-      return circle;
-    }
-    List<Point> v = ((ShapeSpec.Polygon) s).vertices();
-    Vec2[] verts = new Vec2[v.size()];
-    for (int i = 0; i < verts.length; i++) {
-      verts[i] = new Vec2((float) v.get(i).x(), (float) v.get(i).y());
-    }
-    PolygonShape p = new PolygonShape();
-    p.set(verts, verts.length);
-    return p;
   }
 
   /** One JBox2D step. */

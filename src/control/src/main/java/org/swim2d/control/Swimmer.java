@@ -4,9 +4,6 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import org.jbox2d.collision.shapes.CircleShape;
-import org.jbox2d.collision.shapes.PolygonShape;
-import org.jbox2d.collision.shapes.Shape;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
@@ -19,7 +16,6 @@ import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ControllerSpec;
 import org.swim2d.control.spec.JointSpec;
 import org.swim2d.control.spec.Point;
-import org.swim2d.control.spec.ShapeSpec;
 import org.swim2d.physics.SwimWorld;
 
 /**
@@ -86,7 +82,7 @@ public final class Swimmer {
       def.type = BodyType.DYNAMIC;
       def.position.set((float) (b.position().x() + dx), (float) (b.position().y() + dy));
       def.angle = (float) b.angle();
-      bodies[i] = world.createBody(def, shape(b.shape()), (float) b.density(), true);
+      bodies[i] = world.createBody(def, JBox2DShapes.of(b.shape()), (float) b.density(), true);
       bodies[i].setUserData(b);
     }
 
@@ -146,27 +142,6 @@ public final class Swimmer {
       }
     }
     return offsets;
-  }
-
-  private static Shape shape(ShapeSpec s) {
-    if (s instanceof ShapeSpec.Box b) {
-      PolygonShape p = new PolygonShape();
-      p.setAsBox((float) (b.width() / 2), (float) (b.height() / 2));
-      return p;
-    }
-    if (s instanceof ShapeSpec.Circle c) {
-      CircleShape circle = new CircleShape();
-      circle.m_radius = (float) c.radius();
-      return circle;
-    }
-    List<Point> v = ((ShapeSpec.Polygon) s).vertices();
-    Vec2[] verts = new Vec2[v.size()];
-    for (int i = 0; i < verts.length; i++) {
-      verts[i] = new Vec2((float) v.get(i).x(), (float) v.get(i).y());
-    }
-    PolygonShape p = new PolygonShape();
-    p.set(verts, verts.length);
-    return p;
   }
 
   private static Trajectory trajectory(ControllerSpec c, double[] v) {
