@@ -138,4 +138,25 @@ class HudCostTest {
     double plain = new ObjectMapper().readTree(corrected.out()).get("cost").asDouble();
     assertTrue(Math.abs(plain - expected) > 1e-6, "the switch matters here: " + plain + " vs " + expected);
   }
+
+  /** In the three-paddle scene each paddle's HUD cost is its own experiment's, as evaluate gives it alone. */
+  @org.junit.jupiter.api.Test
+  void eachPaddleOfTheFigure5SceneShowsItsOwnExperimentsCost() throws Exception {
+    SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
+    var scene = app.scenes().stream().filter(s -> s.name().equals("paddle_speed")).findFirst().orElseThrow();
+    assertTrue(app.load(scene), app.lastError());
+    app.setPaused(true);
+    for (int k = 0; k < 600; k++) {
+      app.stepOnce();
+    }
+    var swimmers = app.simulation().hud().swimmers();
+    assertEquals(3, swimmers.size());
+    for (int i = 1; i <= 3; i++) {
+      Path file = TestFiles.paths().params().resolve("paddle_speed" + i + ".csv");
+      TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "paddle", "speed" + i, file.toString(), "--json");
+      assertEquals(0, cli.status(), cli.err());
+      double expected = new ObjectMapper().readTree(cli.out()).get("cost").asDouble();
+      assertEquals(expected, swimmers.get(i - 1).cost(), 0.0, "paddle speed" + i);
+    }
+  }
 }

@@ -37,6 +37,7 @@ public final class Simulation {
   private Episode episode;
   private Interaction interaction;
   private CostFunction cost;
+  private CostFunction[] costs;
   private SwimStatistics[] stats;
   private EpisodeResult atEnd;
   private boolean pristine;
@@ -76,12 +77,12 @@ public final class Simulation {
       addPaddleWheel(episode.world());
     }
     stats = new SwimStatistics[parts.size()];
-    if (!parts.isEmpty()) {
-      cost = new CostFunction(parts.get(0).experiment());
-      episode.observe(cost);
-    } else {
-      cost = null;
+    costs = new CostFunction[parts.size()];
+    for (int i = 0; i < costs.length; i++) {
+      costs[i] = new CostFunction(parts.get(i).experiment(), i); // each character by its own experiment
+      episode.observe(costs[i]);
     }
+    cost = costs.length > 0 ? costs[0] : null;
     for (int i = 0; i < stats.length; i++) {
       stats[i] = new SwimStatistics(i);
       episode.observe(stats[i]);
@@ -189,7 +190,8 @@ public final class Simulation {
       LoadedScene.Part p = scene.parts().get(i);
       String name = p.experiment().isDefault() ? p.spec().id() : p.spec().id() + " " + p.experiment().name();
       list.add(new SwimmerStats(name, p.color(), s.root().getPosition().x - s.startX(),
-          s.root().getLinearVelocity().x, stats[i].meanSpeed(), stats[i].energy(), stats[i].maxAngleDeviation()));
+          s.root().getLinearVelocity().x, stats[i].meanSpeed(), stats[i].energy(), stats[i].maxAngleDeviation(),
+          costs[i].terms(episode).total()));
     }
     CostTerms terms = null;
     double total = Double.NaN;

@@ -12,6 +12,7 @@ import java.awt.Color;
  * @param meanSpeed sum of v_x dt over the time so far, divided by it, m/s
  * @param energy sum over steps and joints of |tau_j| so far, N·m
  * @param maxAngleDeviation largest |theta - theta_0| of the root so far, rad
+ * @param cost its own experiment's cost so far (paper eq. 9)
  */
 public record SwimmerStats(String name, Color color, double x, double speed, double meanSpeed, double energy,
-    double maxAngleDeviation) {}
+    double maxAngleDeviation, double cost) {}

@@ -55,8 +55,8 @@ public final class HudRenderer {
     for (SwimmerStats s : h.swimmers()) {
       lines.add(new Line(String.format("%-18s x %7.3f m  v %6.3f m/s", clip(s.name(), 18), s.x(), s.speed()),
           s.color()));
-      lines.add(new Line(String.format("%-18s mean v %6.3f m/s  energy %9.2f", "", s.meanSpeed(), s.energy()),
-          Palette.TEXT_DIM));
+      lines.add(new Line(String.format("%-18s mean v %6.3f m/s  energy %9.2f", "", s.meanSpeed(), s.energy())
+          + (h.swimmers().size() > 1 ? String.format("  cost %.5g", s.cost()) : ""), Palette.TEXT_DIM));
     }
     if (h.terms() != null) {
       lines.add(new Line(String.format("cost so far %12.6g  (%s)", h.cost(), h.experiment()), Palette.TEXT));

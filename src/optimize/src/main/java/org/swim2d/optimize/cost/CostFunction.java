@@ -40,8 +40,17 @@ public final class CostFunction implements StepObserver {
   private double orientation;
   private double depth;
 
+  private final int swimmer;
+
+  /** The cost of the episode's first (for the optimizer, only) character. */
   public CostFunction(ExperimentSpec experiment) {
+    this(experiment, 0);
+  }
+
+  /** The cost of the {@code swimmer}-th character of a scene (the GUI's multi-character scenes). */
+  public CostFunction(ExperimentSpec experiment, int swimmer) {
     this.experiment = experiment;
+    this.swimmer = swimmer;
   }
 
   @Override
@@ -54,7 +63,7 @@ public final class CostFunction implements StepObserver {
     if (e.time() <= experiment.settleSeconds() + 1e-9) {
       return;
     }
-    Swimmer s = e.swimmer();
+    Swimmer s = e.swimmer(swimmer);
     Body root = s.root();
     if (experiment.depthWeight() != 0) {
       double below = e.world().fluid().params().surfaceHeight() - root.getPosition().y;
@@ -75,7 +84,7 @@ public final class CostFunction implements StepObserver {
 
   /** The terms so far, with the displacement term for the episode's current root position. */
   public CostTerms terms(Episode e) {
-    Swimmer s = e.swimmer();
+    Swimmer s = e.swimmer(swimmer);
     double x = s.root().getPosition().x - s.startX();
     double disp = experiment.displacementWeight() * Math.abs(experiment.goalDisplacement() - x);
     return new CostTerms(speed, disp, energy, orientation, depth);
