@@ -3,14 +3,12 @@ package org.swim2d.bench;
 import java.util.List;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
-import org.jbox2d.dynamics.BodyDef;
-import org.jbox2d.dynamics.BodyType;
 import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
 import org.jbox2d.dynamics.joints.RevoluteJointDef;
 import org.jbox2d.pooling.normal.DefaultWorldPool;
 import org.swim2d.control.EpisodeSettings;
-import org.swim2d.control.JBox2DShapes;
+import org.swim2d.control.JBox2DDefs;
 import org.swim2d.control.spec.BodySpec;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.JointSpec;
@@ -76,13 +74,9 @@ public final class BareWorld {
     Body[] bodies = new Body[bs.size()];
     for (int i = 0; i < bodies.length; i++) {
       BodySpec b = bs.get(i);
-      BodyDef def = new BodyDef();
-      def.type = BodyType.DYNAMIC;
-      def.position.set((float) (b.position().x() + dx), (float) (b.position().y() + dy));
-      def.angle = (float) b.angle();
-      Body body = world.createBody(def);
+      Body body = world.createBody(JBox2DDefs.body(b, dx, dy));
       FixtureDef fixture = new FixtureDef();
-      fixture.shape = JBox2DShapes.of(b.shape());
+      fixture.shape = JBox2DDefs.shape(b.shape());
       fixture.density = (float) b.density();
       fixture.friction = 0.2f;
       fixture.restitution = 0;
@@ -93,15 +87,8 @@ public final class BareWorld {
       bodies[i] = body;
     }
     for (JointSpec j : spec.joints()) {
-      RevoluteJointDef def = new RevoluteJointDef();
-      Vec2 anchor = new Vec2((float) (j.anchor().x() + dx), (float) (j.anchor().y() + dy));
-      def.initialize(bodies[spec.bodyIndex(j.parent())], bodies[spec.bodyIndex(j.child())], anchor);
-      def.collideConnected = false;
-      if (j.limited()) {
-        def.enableLimit = true;
-        def.lowerAngle = (float) (double) j.lower();
-        def.upperAngle = (float) (double) j.upper();
-      }
+      RevoluteJointDef def =
+          JBox2DDefs.revolute(j, bodies[spec.bodyIndex(j.parent())], bodies[spec.bodyIndex(j.child())], dx, dy);
       for (int c = 0; c < j.copies(); c++) {
         world.createJoint(def);
       }

@@ -4,10 +4,8 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
-import org.jbox2d.dynamics.BodyType;
 import org.jbox2d.dynamics.joints.RevoluteJoint;
 import org.jbox2d.dynamics.joints.RevoluteJointDef;
 import org.swim2d.control.spec.BasisSpec;
@@ -78,11 +76,8 @@ public final class Swimmer {
     Body[] bodies = new Body[bs.size()];
     for (int i = 0; i < bodies.length; i++) {
       BodySpec b = bs.get(i);
-      BodyDef def = new BodyDef();
-      def.type = BodyType.DYNAMIC;
-      def.position.set((float) (b.position().x() + dx), (float) (b.position().y() + dy));
-      def.angle = (float) b.angle();
-      bodies[i] = world.createBody(def, JBox2DShapes.of(b.shape()), (float) b.density(), true);
+      BodyDef def = JBox2DDefs.body(b, dx, dy);
+      bodies[i] = world.createBody(def, JBox2DDefs.shape(b.shape()), (float) b.density(), true);
       bodies[i].setUserData(b);
     }
 
@@ -90,16 +85,8 @@ public final class Swimmer {
     RevoluteJoint[] joints = new RevoluteJoint[js.size()];
     for (int i = 0; i < joints.length; i++) {
       JointSpec j = js.get(i);
-      RevoluteJointDef def = new RevoluteJointDef();
-      Vec2 anchor = new Vec2((float) (j.anchor().x() + dx), (float) (j.anchor().y() + dy));
-      // JBox2D 2.2.1.1 sets referenceAngle = angle(B) - angle(A): q = 0 in the build pose (correction 11).
-      def.initialize(bodies[spec.bodyIndex(j.parent())], bodies[spec.bodyIndex(j.child())], anchor);
-      def.collideConnected = false;
-      if (j.limited()) {
-        def.enableLimit = true;
-        def.lowerAngle = (float) (double) j.lower();
-        def.upperAngle = (float) (double) j.upper();
-      }
+      RevoluteJointDef def =
+          JBox2DDefs.revolute(j, bodies[spec.bodyIndex(j.parent())], bodies[spec.bodyIndex(j.child())], dx, dy);
       for (int c = 0; c < j.copies(); c++) {
         // The original attached its trajectory to the last copy of a duplicated joint.
         joints[i] = (RevoluteJoint) world.world().createJoint(def);
