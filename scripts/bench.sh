@@ -103,6 +103,18 @@ run_e2e restarts4-t2 tadpole tadpole highIters --restarts 4 --threads 2
 echo
 awk -v a="$(cat "$out/e2e-restarts4-t1.wall")" -v b="$(cat "$out/e2e-restarts4-t2.wall")" \
   'BEGIN {printf "restart scaling 1 -> 2 threads (tadpole highIters --restarts 4): %.2f s / %.2f s = %.2fx\n", a, b, a / b}'
+# Longer restarts, where JVM start-up weighs less; then the same with the serial collector (docs/performance.md).
+run_e2e human4-t1 humanFlyRefTraj humanFlyRefTraj --iterations 300 --restarts 4 --threads 1
+run_e2e human4-t2 humanFlyRefTraj humanFlyRefTraj --iterations 300 --restarts 4 --threads 2
+awk -v a="$(cat "$out/e2e-human4-t1.wall")" -v b="$(cat "$out/e2e-human4-t2.wall")" \
+  'BEGIN {printf "restart scaling 1 -> 2 threads (humanFlyRefTraj --iterations 300 --restarts 4): %.2f s / %.2f s = %.2fx\n", a, b, a / b}'
+for t in 1 2; do
+  read -r w _ < <(timed "$out/serial-t$t.log" java -XX:+UseSerialGC -jar "$opt" humanFlyRefTraj --iterations 300 \
+    --restarts 4 --threads "$t" --quiet --out "$out/serial-t$t")
+  echo "$w" >"$out/serial-t$t.wall"
+done
+awk -v a="$(cat "$out/serial-t1.wall")" -v b="$(cat "$out/serial-t2.wall")" \
+  'BEGIN {printf "the same with -XX:+UseSerialGC: %.2f s / %.2f s = %.2fx\n", a, b, a / b}'
 
 echo "    optimizer overhead in one JVM (CmaesSearch timing its objective) ..." >&2
 java -cp "$jar" org.swim2d.bench.OverheadProbe tadpole highIters >"$out/overhead.txt" 2>&1
