@@ -71,7 +71,7 @@ public final class SceneStrip {
     for (double t : times) {
       end = Math.max(end, t);
     }
-    Camera cam = frame(loaded, settings, end);
+    Camera cam = frame(loaded, settings, end, captionHeight(parts.size()));
     Simulation sim = new Simulation(loaded, settings);
     DrawOptions opt = new DrawOptions();
     opt.hud = false;
@@ -111,8 +111,16 @@ public final class SceneStrip {
     ImageIO.write(strip, "png", file.toFile());
   }
 
-  /** A camera that keeps every body of the episode up to {@code end} in view. */
-  private Camera frame(LoadedScene loaded, EpisodeSettings settings, double end) {
+  /** Pixels at the top of a snapshot taken by its captions: the time line and one line per part. */
+  private static int captionHeight(int parts) {
+    return 24 + 15 * Math.max(0, Math.max(1, parts) - 1);
+  }
+
+  /**
+   * A camera that keeps every body of the episode up to {@code end} in view, below the top {@code caption}
+   * pixels of the snapshot (so no caption line covers the water line or a body).
+   */
+  private Camera frame(LoadedScene loaded, EpisodeSettings settings, double end, int caption) {
     Simulation dry = new Simulation(loaded, settings);
     double minX = Double.POSITIVE_INFINITY;
     double maxX = Double.NEGATIVE_INFINITY;
@@ -138,9 +146,13 @@ public final class SceneStrip {
     minY = Math.min(minY, surface - 0.5);
     maxY = Math.max(maxY, surface + 0.5);
     double margin = 0.5;
-    double scale = Math.min(width / (maxX - minX + 2 * margin), (height - 20) / (maxY - minY + 2 * margin));
+    int usable = Math.max(20, height - caption - 20);
+    double scale = Math.min(width / (maxX - minX + 2 * margin), usable / (maxY - minY + 2 * margin));
     scale = Math.max(Camera.MIN_SCALE, Math.min(scale, 160));
-    Camera cam = new Camera(new CameraHint((minX + maxX) / 2, (minY + maxY) / 2 - 10.0 / scale, scale));
+    // Centre the content in the band between the captions and the bottom 20 px (the axis labels).
+    double bandCentrePx = caption + usable / 2.0;
+    double centreY = (minY + maxY) / 2 + (bandCentrePx - height / 2.0) / scale;
+    Camera cam = new Camera(new CameraHint((minX + maxX) / 2, centreY, scale));
     cam.setViewport(width, height);
     return cam;
   }

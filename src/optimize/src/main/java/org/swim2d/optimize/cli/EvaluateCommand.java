@@ -178,6 +178,10 @@ final class EvaluateCommand implements Callable<Integer> {
     m.put("blown_up", r.blownUp());
     m.put("mean_speed", finiteOrNull(r.meanSpeed()));
     m.put("final_x", finiteOrNull(r.finalX()));
+    // Progress the positions show (final_x over the simulated time); can be below mean_speed when JBox2D's
+    // position correction moves bodies against their velocity (fast, stiff strokes: docs/human.md).
+    double simulated = simulatedSeconds(r, settings);
+    m.put("net_speed", simulated > 0 ? finiteOrNull(r.finalX() / simulated) : null);
     m.put("final_y", finiteOrNull(r.finalY()));
     m.put("final_angle", finiteOrNull(r.finalAngle()));
     m.put("max_abs_angle_deviation", finiteOrNull(r.maxAbsAngleDeviation()));

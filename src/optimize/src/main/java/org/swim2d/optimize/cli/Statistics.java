@@ -20,6 +20,9 @@ final class Statistics {
     line(out, "seconds", Numbers.brief(seconds) + " (" + r.steps() + " steps)");
     line(out, "mean speed", Numbers.brief(r.meanSpeed()) + " m/s");
     line(out, "final x", Numbers.brief(r.finalX()) + " m from the start");
+    if (seconds > 0) {
+      line(out, "net speed", Numbers.brief(r.finalX() / seconds) + " m/s (final x over the time)");
+    }
     line(out, "final y", Numbers.brief(r.finalY()) + " m (world y)");
     line(out, "final angle", Numbers.brief(r.finalAngle()) + " rad");
     line(out, "max |angle - start|", Numbers.brief(r.maxAbsAngleDeviation()) + " rad (unwrapped)");
