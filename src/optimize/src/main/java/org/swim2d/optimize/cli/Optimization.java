@@ -127,7 +127,7 @@ final class Optimization {
   /** The job of {@code --resume DIR}, rebuilt from DIR/run.json. */
   static Optimization resume(SwimOptimize c) {
     if (!c.words.isEmpty() || c.iterations != null || c.population != null || c.sigma != null || c.seed != null
-        || c.start != null || c.stopCost != null || c.fullCovariance
+        || c.start != null || c.stopCost != null || c.fullCovariance || c.strategy != null
         || c.restarts != null || c.ipop || c.out != null || c.fluid.any()) {
       throw new InputException("--resume takes every setting from DIR/run.json; only --threads and --quiet may "
           + "be given with it");
@@ -336,6 +336,7 @@ final class Optimization {
         s.populationOf(0, n), s.iterations(), restarts, s.seed(),
         command.seed == null && !j.resumed() ? " (default)" : "", s.threads(), s.threads() == 1 ? "" : "s",
         Numbers.brief(s.stopCost()), Legacy.format(j.episode().legacy()), j.folder())
+        + (s.strategy() == SearchSettings.Strategy.COMMONS ? "" : ", strategy " + s.strategy().name().toLowerCase(Locale.ROOT))
         + (j.resumed() ? " (" + j.completed().size() + " restarts kept)" : "");
   }
 

@@ -119,6 +119,12 @@ public final class SwimOptimize implements Callable<Integer> {
       description = "Adapt the full covariance matrix (default: diagonal for the whole run, as the original).")
   boolean fullCovariance;
 
+  @Option(names = "--strategy", paramLabel = "commons|original",
+      description = "CMA-ES implementation: commons (default, Commons Math 3.6.1) or original (separable, with "
+          + "the constants of Hansen's Java CMA-ES 0.99.40 that the original program used; see "
+          + "docs/optimizer.md).")
+  SearchSettings.Strategy strategy;
+
   @Option(names = "--seed", paramLabel = "S",
       description = "Run seed; restart k is seeded from it and k (default " + DEFAULT_SEED + ", printed and recorded).")
   Long seed;
@@ -190,6 +196,13 @@ public final class SwimOptimize implements Callable<Integer> {
     }
     if (fullCovariance) {
       s = s.withCovariance(SearchSettings.Covariance.FULL);
+    }
+    if (strategy != null) {
+      if (strategy == SearchSettings.Strategy.ORIGINAL && fullCovariance) {
+        throw new InputException("--strategy original is separable (diagonal covariance only); "
+            + "--full-covariance needs --strategy commons");
+      }
+      s = s.withStrategy(strategy);
     }
     s = s.withSeed(seed == null ? DEFAULT_SEED : seed);
     if (restarts != null) {

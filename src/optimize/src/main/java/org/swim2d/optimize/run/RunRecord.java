@@ -3,6 +3,7 @@ package org.swim2d.optimize.run;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.regex.Matcher;
@@ -53,6 +54,9 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
   public Map<String, String> metadata(double cost) {
     Map<String, String> m = ParameterFile.metadata(character.id(), experiment.name(), cost);
     m.put("seed", Long.toString(search.seed()));
+    if (search.strategy() != SearchSettings.Strategy.COMMONS) { // absent for the default: files stay as before
+      m.put("strategy", search.strategy().name().toLowerCase(Locale.ROOT));
+    }
     m.put("legacy", Legacy.format(episode.legacy()));
     m.put("fluid", describe(episode));
     return m;

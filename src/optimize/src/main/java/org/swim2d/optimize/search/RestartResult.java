@@ -14,7 +14,7 @@ import java.util.Objects;
  * @param population offspring per generation λ
  * @param bestCost best cost ever evaluated (non-finite costs count as {@link CmaesSearch#NON_FINITE_PENALTY})
  * @param bestX the vector that gave {@code bestCost}; the first one evaluated if several tie
- * @param evaluations objective calls, the initial guess included
+ * @param evaluations objective calls, the initial guess (ORIGINAL strategy: the final mean) included
  * @param generations complete generations (the initial guess is not one)
  * @param penalised evaluations whose cost was NaN or infinite
  * @param stop why the restart ended

@@ -14,9 +14,10 @@ import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.CMAESOptimizer;
 import org.apache.commons.math3.random.MersenneTwister;
 
 /**
- * One restart: a fresh {@code CMAESOptimizer} whose objective is wrapped to keep the best-ever vector, turn
- * non-finite costs into the penalty, cut generations for the listener, and stop the run (by throwing) on a
- * cancel or once the stop cost is reached.
+ * One restart: a fresh {@code CMAESOptimizer} (strategy COMMONS) or {@link SeparableCma} (ORIGINAL), whose
+ * evaluations go through one tracker that keeps the best-ever vector, turns non-finite costs into the penalty,
+ * reports generations to the listener, and stops the run (by throwing) on a cancel; the stop cost ends it after
+ * the generation that reached it.
  *
  * <p>Commons Math's own {@code stopFitness} is left at 0 (off): it tests "best of this generation &lt;
  * stopFitness", which misfires with negative costs (MATH-1466). The original's rule, best-ever &lt;= stop cost
@@ -51,23 +52,10 @@ final class RestartRun {
     if (stopRequested.getAsBoolean()) {
       return Optional.empty();
     }
-    boolean full = settings.covariance() == SearchSettings.Covariance.FULL;
-    // diagonalOnly: 0 = full C from the start; 1 = diagonal for the whole run (the switch to full happens only
-    // for diagonalOnly > 1, after that many generations: CMAESOptimizer.updateCovarianceDiagonalOnly).
-    CMAESOptimizer optimizer = new CMAESOptimizer(settings.iterations(), 0, full, full ? 0 : 1, 0,
-        new MersenneTwister(seed), true, null);
-    Tracker tracker = new Tracker(optimizer);
-    double[] sigmas = new double[dimension];
-    Arrays.fill(sigmas, settings.sigma());
-    // Enough evaluations for every generation, so MaxEval never cuts one short; no MaxIter (default
-    // Integer.MAX_VALUE), since a MaxIter below the constructor's cap throws instead of stopping.
-    long maxEval = Math.min(Integer.MAX_VALUE, 1 + (long) lambda * settings.iterations());
+    Tracker tracker = new Tracker();
     StopReason stop;
     try {
-      optimizer.optimize(new MaxEval((int) maxEval), new ObjectiveFunction(tracker), GoalType.MINIMIZE,
-          new InitialGuess(settings.initialGuess(dimension)), SimpleBounds.unbounded(dimension),
-          new CMAESOptimizer.Sigma(sigmas), new CMAESOptimizer.PopulationSize(lambda));
-      stop = tracker.generations >= settings.iterations() ? StopReason.ITERATIONS : StopReason.CONVERGED;
+      stop = settings.strategy() == SearchSettings.Strategy.ORIGINAL ? runOriginal(tracker) : runCommons(tracker);
     } catch (StopCostReached e) {
       stop = StopReason.STOP_COST;
     } catch (Cancelled e) {
@@ -82,33 +70,70 @@ final class RestartRun {
     return Optional.of(result);
   }
 
-  /** The wrapped objective. Commons calls it from this restart's thread only. */
-  private final class Tracker implements MultivariateFunction {
-    private final CMAESOptimizer optimizer;
-    private final double[] generationCosts = new double[lambda];
+  /** Commons Math's loop, which calls the objective; generations are cut from the evaluation count. */
+  private StopReason runCommons(Tracker tracker) {
+    boolean full = settings.covariance() == SearchSettings.Covariance.FULL;
+    // diagonalOnly: 0 = full C from the start; 1 = diagonal for the whole run (the switch to full happens only
+    // for diagonalOnly > 1, after that many generations: CMAESOptimizer.updateCovarianceDiagonalOnly).
+    CMAESOptimizer optimizer = new CMAESOptimizer(settings.iterations(), 0, full, full ? 0 : 1, 0,
+        new MersenneTwister(seed), true, null);
+    CommonsObjective function = new CommonsObjective(optimizer, tracker);
+    double[] sigmas = new double[dimension];
+    Arrays.fill(sigmas, settings.sigma());
+    // Enough evaluations for every generation, so MaxEval never cuts one short; no MaxIter (default
+    // Integer.MAX_VALUE), since a MaxIter below the constructor's cap throws instead of stopping.
+    long maxEval = Math.min(Integer.MAX_VALUE, 1 + (long) lambda * settings.iterations());
+    optimizer.optimize(new MaxEval((int) maxEval), new ObjectiveFunction(function), GoalType.MINIMIZE,
+        new InitialGuess(settings.initialGuess(dimension)), SimpleBounds.unbounded(dimension),
+        new CMAESOptimizer.Sigma(sigmas), new CMAESOptimizer.PopulationSize(lambda));
+    return tracker.generations >= settings.iterations() ? StopReason.ITERATIONS : StopReason.CONVERGED;
+  }
+
+  /**
+   * The original's loop around {@link SeparableCma} (facts section 8): sample, evaluate, update, until the
+   * generation cap, the stop cost or one of 0.99.40's own tests; then the final mean is evaluated once and
+   * competes for best-ever. The initial guess is not evaluated, so generation g covers evaluations
+   * (g-1)·λ + 1 .. g·λ, and the last one also the mean.
+   */
+  private StopReason runOriginal(Tracker tracker) {
+    SeparableCma cma = new SeparableCma(SeparableCmaParameters.of(dimension, lambda, settings.iterations()),
+        settings.initialGuess(dimension), settings.sigma(), new MersenneTwister(seed));
+    while (true) {
+      double[][] population = cma.sample();
+      double sampledWith = cma.sigma();
+      double[] costs = new double[lambda];
+      for (int k = 0; k < lambda; k++) {
+        costs[k] = tracker.evaluate(population[k]);
+      }
+      cma.update(costs);
+      tracker.generations++;
+      StopReason stop = tracker.generations >= settings.iterations() ? StopReason.ITERATIONS
+          : settings.reachesStopCost(tracker.best) ? StopReason.STOP_COST
+          : cma.converged().isPresent() ? StopReason.CONVERGED : null;
+      if (stop != null) {
+        tracker.evaluate(cma.mean());
+      }
+      tracker.endGeneration(median(costs), sampledWith);
+      if (stop != null) {
+        return stop;
+      }
+    }
+  }
+
+  /**
+   * What both loops share: one evaluation (cancel check, penalty for a non-finite cost, counting, best-ever
+   * vector) and the per-generation report. Used from this restart's thread only.
+   */
+  private final class Tracker {
     private long evaluations;
     private int generations;
     private long penalised;
     private double best = Double.POSITIVE_INFINITY;
     private double[] bestX;
-    private double sigma = settings.sigma();
-    private boolean stopCostReached;
 
-    Tracker(CMAESOptimizer optimizer) {
-      this.optimizer = optimizer;
-    }
-
-    @Override
-    public double value(double[] x) {
-      if (stopCostReached) {
-        throw new StopCostReached();
-      }
+    double evaluate(double[] x) {
       if (stopRequested.getAsBoolean()) {
         throw new Cancelled();
-      }
-      boolean firstOfGeneration = evaluations >= 1 && (evaluations - 1) % lambda == 0;
-      if (firstOfGeneration && evaluations > 1) {
-        sigma = lastSigma();
       }
       double raw = objective.cost(x.clone());
       double cost = raw;
@@ -122,13 +147,53 @@ final class RestartRun {
         bestX = x.clone();
         listener.onImprovement(restart, cost, x.clone());
       }
-      if (evaluations == 1) {
+      return cost;
+    }
+
+    void endGeneration(double median, double sigma) {
+      double elapsed = (System.nanoTime() - startNanos) / 1e9;
+      listener.onGeneration(new GenerationStats(restart, generations, evaluations, best, median, sigma, elapsed));
+    }
+  }
+
+  /**
+   * The objective Commons Math calls: the initial guess is generation 0, then every λ evaluations close a
+   * generation; the stop cost ends the run (by throwing) at the next evaluation after the generation that
+   * reached it.
+   */
+  private final class CommonsObjective implements MultivariateFunction {
+    private final CMAESOptimizer optimizer;
+    private final Tracker tracker;
+    private final double[] generationCosts = new double[lambda];
+    private double sigma = settings.sigma();
+    private boolean stopCostReached;
+
+    CommonsObjective(CMAESOptimizer optimizer, Tracker tracker) {
+      this.optimizer = optimizer;
+      this.tracker = tracker;
+    }
+
+    @Override
+    public double value(double[] x) {
+      if (stopCostReached) {
+        throw new StopCostReached();
+      }
+      if (stopRequested.getAsBoolean()) {
+        throw new Cancelled();
+      }
+      long done = tracker.evaluations;
+      boolean firstOfGeneration = done >= 1 && (done - 1) % lambda == 0;
+      if (firstOfGeneration && done > 1) {
+        sigma = lastSigma();
+      }
+      double cost = tracker.evaluate(x);
+      if (tracker.evaluations == 1) {
         endGeneration(cost);
       } else {
-        int slot = (int) ((evaluations - 2) % lambda);
+        int slot = (int) ((tracker.evaluations - 2) % lambda);
         generationCosts[slot] = cost;
         if (slot == lambda - 1) {
-          generations++;
+          tracker.generations++;
           endGeneration(median(generationCosts));
         }
       }
@@ -136,9 +201,8 @@ final class RestartRun {
     }
 
     private void endGeneration(double median) {
-      double elapsed = (System.nanoTime() - startNanos) / 1e9;
-      listener.onGeneration(new GenerationStats(restart, generations, evaluations, best, median, sigma, elapsed));
-      stopCostReached = settings.reachesStopCost(best);
+      tracker.endGeneration(median, sigma);
+      stopCostReached = settings.reachesStopCost(tracker.best);
     }
 
     /**
@@ -150,7 +214,7 @@ final class RestartRun {
     private double lastSigma() {
       List<Double> history = optimizer.getStatisticsSigmaHistory();
       if (history.isEmpty()) {
-        throw new IllegalStateException("CMAESOptimizer recorded no sigma for generation " + generations);
+        throw new IllegalStateException("CMAESOptimizer recorded no sigma for generation " + tracker.generations);
       }
       double s = history.get(history.size() - 1);
       history.clear();

@@ -24,6 +24,9 @@ import java.util.Objects;
  * @param stopCost a restart stops after the generation in which its best-ever cost became {@code <=} this;
  *     {@link #NO_STOP_COST} turns it off
  * @param covariance diagonal (separable, the original) or full covariance
+ * @param strategy which CMA-ES runs: Commons Math's (the default) or the clean-room separable one with the
+ *     constants of Hansen's Java CMA-ES 0.99.40 that the original used ({@link Strategy}); null (a run.json
+ *     written before the field existed) means {@link Strategy#COMMONS}
  */
 public record SearchSettings(
     int iterations,
@@ -36,7 +39,8 @@ public record SearchSettings(
     boolean ipop,
     int threads,
     double stopCost,
-    Covariance covariance) {
+    Covariance covariance,
+    Strategy strategy) {
 
   /** {@code stopCost} value that never stops a restart. */
   public static final double NO_STOP_COST = Double.NEGATIVE_INFINITY;
@@ -52,8 +56,22 @@ public record SearchSettings(
     FULL
   }
 
+  /** Which CMA-ES implementation a restart runs. */
+  public enum Strategy {
+    /** Commons Math 3.6.1's {@code CMAESOptimizer} (docs/optimizer.md lists where it differs from the original). */
+    COMMONS,
+    /**
+     * {@link SeparableCma}: separable CMA-ES with the strategy parameters and update rules of Hansen's Java
+     * CMA-ES 0.99.40 (the original's library); diagonal covariance only.
+     */
+    ORIGINAL
+  }
+
   public SearchSettings {
     Objects.requireNonNull(covariance, "covariance");
+    strategy = strategy == null ? Strategy.COMMONS : strategy;
+    require(strategy == Strategy.COMMONS || covariance == Covariance.DIAGONAL,
+        "the original strategy is separable: it adapts a diagonal covariance only");
     initialVector = List.copyOf(Objects.requireNonNull(initialVector, "initialVector"));
     require(iterations >= 1, "iterations must be >= 1, was " + iterations);
     require(population == 0 || population >= 2, "population must be 0 (default) or >= 2, was " + population);
@@ -74,7 +92,8 @@ public record SearchSettings(
   /** The original's settings with the given iteration cap and stop cost, seed 0, one restart, all cores. */
   public static SearchSettings original(int iterations, double stopCost) {
     return new SearchSettings(
-        iterations, 0, 0.2, 0.05, List.of(), 0L, 1, false, defaultThreads(), stopCost, Covariance.DIAGONAL);
+        iterations, 0, 0.2, 0.05, List.of(), 0L, 1, false, defaultThreads(), stopCost, Covariance.DIAGONAL,
+        Strategy.COMMONS);
   }
 
   /** All available processors. */
@@ -115,57 +134,62 @@ public record SearchSettings(
 
   public SearchSettings withIterations(int value) {
     return new SearchSettings(value, population, sigma, initialValue, initialVector, seed, restarts, ipop,
-        threads, stopCost, covariance);
+        threads, stopCost, covariance, strategy);
   }
 
   public SearchSettings withPopulation(int value) {
     return new SearchSettings(iterations, value, sigma, initialValue, initialVector, seed, restarts, ipop,
-        threads, stopCost, covariance);
+        threads, stopCost, covariance, strategy);
   }
 
   public SearchSettings withSigma(double value) {
     return new SearchSettings(iterations, population, value, initialValue, initialVector, seed, restarts, ipop,
-        threads, stopCost, covariance);
+        threads, stopCost, covariance, strategy);
   }
 
   public SearchSettings withInitialValue(double value) {
     return new SearchSettings(iterations, population, sigma, value, List.of(), seed, restarts, ipop, threads,
-        stopCost, covariance);
+        stopCost, covariance, strategy);
   }
 
   public SearchSettings withInitialVector(double[] value) {
     return new SearchSettings(iterations, population, sigma, initialValue, Arrays.stream(value).boxed().toList(),
-        seed, restarts, ipop, threads, stopCost, covariance);
+        seed, restarts, ipop, threads, stopCost, covariance, strategy);
   }
 
   public SearchSettings withSeed(long value) {
     return new SearchSettings(iterations, population, sigma, initialValue, initialVector, value, restarts, ipop,
-        threads, stopCost, covariance);
+        threads, stopCost, covariance, strategy);
   }
 
   public SearchSettings withRestarts(int value) {
     return new SearchSettings(iterations, population, sigma, initialValue, initialVector, seed, value, ipop,
-        threads, stopCost, covariance);
+        threads, stopCost, covariance, strategy);
   }
 
   public SearchSettings withIpop(boolean value) {
     return new SearchSettings(iterations, population, sigma, initialValue, initialVector, seed, restarts, value,
-        threads, stopCost, covariance);
+        threads, stopCost, covariance, strategy);
   }
 
   public SearchSettings withThreads(int value) {
     return new SearchSettings(iterations, population, sigma, initialValue, initialVector, seed, restarts, ipop,
-        value, stopCost, covariance);
+        value, stopCost, covariance, strategy);
   }
 
   public SearchSettings withStopCost(double value) {
     return new SearchSettings(iterations, population, sigma, initialValue, initialVector, seed, restarts, ipop,
-        threads, value, covariance);
+        threads, value, covariance, strategy);
   }
 
   public SearchSettings withCovariance(Covariance value) {
     return new SearchSettings(iterations, population, sigma, initialValue, initialVector, seed, restarts, ipop,
-        threads, stopCost, value);
+        threads, stopCost, value, strategy);
+  }
+
+  public SearchSettings withStrategy(Strategy value) {
+    return new SearchSettings(iterations, population, sigma, initialValue, initialVector, seed, restarts, ipop,
+        threads, stopCost, covariance, value);
   }
 
   /** These settings with the thread count fixed, for comparing runs whose results must be equal. */

@@ -108,6 +108,9 @@ class BadInputTest {
         Arguments.of("--resume {in}/oldrun", "oldrun/run.json: cannot read the run record"),
         Arguments.of("--resume {in}/missing", "missing: not a folder"),
         Arguments.of("paddle --resume {in}/oldrun", "only --threads and --quiet may be given with it"),
+        Arguments.of("--resume {in}/oldrun --strategy original", "only --threads and --quiet may be given with it"),
+        Arguments.of("paddle speed2 --strategy hansen --out {out}/r", "Invalid value for option '--strategy'"),
+        Arguments.of("paddle speed2 --strategy original --full-covariance --out {out}/r", "--strategy original is separable"),
         Arguments.of("--out {out}/r", "name a character to optimize (valid: "),
         Arguments.of("evaluate paddle speed2 " + paddle + " --seconds -5 --json", "--seconds must be in (0, 86400], was -5"));
   }

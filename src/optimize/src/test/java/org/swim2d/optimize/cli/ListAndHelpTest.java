@@ -43,7 +43,7 @@ class ListAndHelpTest {
     assertTrue(help.contains("--out DIR (DIR is the run folder itself"), help);
     for (String o : List.of("--iterations", "--population", "--sigma", "--seed", "--restarts", "--ipop",
         "--threads", "--out", "--quiet", "--resume", "--density", "--drag", "--drag-exponent", "--buoyancy",
-        "--flow", "--lift", "--hz", "--legacy", "--start", "--stop-cost", "--full-covariance")) {
+        "--flow", "--lift", "--hz", "--legacy", "--start", "--stop-cost", "--full-covariance", "--strategy")) {
       assertTrue(help.contains(o + "=") || help.contains(o + " "), o);
     }
   }

@@ -61,10 +61,11 @@ class OptimizeCommandTest {
   }
 
   @ParameterizedTest(name = "{0} {1}")
-  @CsvSource({"paddle, speed2, 6", "tadpole, highIters, 4"})
+  @CsvSource({"paddle, speed2, 6, commons", "tadpole, highIters, 4, commons", "paddle, speed2, 6, original"})
   void shortSeededRunsImproveAndRepeatBitForBitForAnyThreadCount(String character, String experiment,
-      String iterations) throws IOException {
-    String[] args = {character, experiment, "--iterations", iterations, "--seed", "11", "--restarts", "2"};
+      String iterations, String strategy) throws IOException {
+    String[] args = {character, experiment, "--iterations", iterations, "--seed", "11", "--restarts", "2",
+        "--strategy", strategy};
     Path a = tmp.resolve("a");
     Path b = tmp.resolve("b");
     Path c = tmp.resolve("c");
@@ -85,6 +86,9 @@ class OptimizeCommandTest {
     assertEquals(runA.get("outcome"), runC.get("outcome"), "same restarts, costs and vectors");
     assertEquals(1, runA.get("settings").get("threads").asInt());
     assertEquals(2, runC.get("settings").get("threads").asInt());
+    assertEquals(strategy.toUpperCase(java.util.Locale.ROOT), runA.get("settings").get("strategy").asText());
+    // params.csv names the strategy only when it is not the default, so default files are as before.
+    assertEquals(strategy.equals("commons") ? null : strategy, params(a, character).get("strategy").orElse(null));
   }
 
   @Test

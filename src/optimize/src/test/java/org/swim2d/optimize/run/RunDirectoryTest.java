@@ -106,6 +106,25 @@ class RunDirectoryTest {
   }
 
   @Test
+  void theStrategyIsRecordedAndAnOlderRunJsonWithoutItIsCommons() throws IOException {
+    SearchSettings original = SearchSettings.original(3, SearchSettings.NO_STOP_COST).withThreads(1)
+        .withStrategy(SearchSettings.Strategy.ORIGINAL);
+    SearchResult result = new CmaesSearch(original, 3).run(SPHERE);
+    RunDirectory run = RunDirectory.create(dir.resolve("s"));
+    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), original, result,
+        Map.of(), RunTimes.start().stop()));
+    String json = Files.readString(run.file(RunDirectory.RUN_JSON));
+    assertTrue(json.contains("\"strategy\" : \"ORIGINAL\""), json);
+    assertEquals(original, RunDirectory.readRunInfo(run.folder()).settings());
+
+    Files.writeString(run.file(RunDirectory.RUN_JSON),
+        json.replace(",\n    \"strategy\" : \"ORIGINAL\"", ""));
+    SearchSettings old = RunDirectory.readRunInfo(run.folder()).settings();
+    assertEquals(SearchSettings.Strategy.COMMONS, old.strategy());
+    assertEquals(original.withStrategy(SearchSettings.Strategy.COMMONS), old);
+  }
+
+  @Test
   void resumeFromAFolderOfAnInterruptedRun() {
     SearchSettings settings = SearchSettings.original(20, SearchSettings.NO_STOP_COST).withRestarts(3).withThreads(1);
     CmaesSearch search = new CmaesSearch(settings, 3);
