@@ -1,5 +1,6 @@
 package org.swim2d.control;
 
+import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -51,7 +52,7 @@ public final class Swimmer {
     this.surface = surface;
     boolean any = false;
     for (JointDrive d : drives) {
-      any |= d.hasFeedback();
+      any |= d.hasFeedback() || d.hasDeepGait();
     }
     this.feedback = any;
   }
@@ -105,24 +106,47 @@ public final class Swimmer {
           c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
       boolean reaction = c.reaction() || !legacy.contains(Legacy.REACTION_TORQUE);
       boolean passive = c.passive() && legacy.contains(Legacy.HUMAN_MOTORS);
-      int offset = offsets.get(c.block());
-      double[] gains = c.feedback().values(params, offset + c.feedbackOffset());
-      double[] pd = c.pdGains(params, offset);
-      drives[i] =
-          c.kind() == ControllerSpec.Kind.TRAJECTORY
-              ? JointDrive.tracking(ji, joint, phase, trajectory(c, values),
-                  new PdController(pd[0], pd[1], legacy.contains(Legacy.PD_SIGN)), reaction, passive, gains)
-              : JointDrive.motor(ji, joint, phase, motor(c, values, !legacy.contains(Legacy.MOTOR_CLIP)),
-                  reaction, passive);
+      if (c.kind() == ControllerSpec.Kind.MOTOR) {
+        drives[i] = JointDrive.motor(ji, joint, phase, motor(c, values, !legacy.contains(Legacy.MOTOR_CLIP)),
+            reaction, passive);
+      } else if (c.deep() == null) {
+        drives[i] = JointDrive.tracking(ji, joint, reference(spec, c, params, offsets, legacy), reaction, passive);
+      } else {
+        drives[i] = JointDrive.tracking(ji, joint, reference(spec, c, params, offsets, legacy),
+            reference(spec, c.deep().controller(), params, offsets, legacy), c.deep().from(), c.deep().to(),
+            reaction, passive);
+      }
     }
     return new Swimmer(spec, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())], surface);
   }
 
-  /** Offset of each parameter block in the vector, in order of first use (as the layout was built). */
+  /** The PD reference of trajectory controller {@code c}: its trajectory, phase, gains and feedback. */
+  private static JointDrive.Reference reference(CharacterSpec spec, ControllerSpec c, double[] params,
+      Map<String, Integer> offsets, Set<Legacy> legacy) {
+    int offset = offsets.get(c.block());
+    double[] values = c.basis().values(params, offset);
+    PhaseSource phase =
+        c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
+    double[] pd = c.pdGains(params, offset);
+    return new JointDrive.Reference(phase, trajectory(c, values),
+        new PdController(pd[0], pd[1], legacy.contains(Legacy.PD_SIGN)), c.feedback().values(params,
+            offset + c.feedbackOffset()));
+  }
+
+  /**
+   * Offset of each parameter block in the vector, in order of first use, the deep gaits' blocks after the others
+   * (as the loader built the layout).
+   */
   static Map<String, Integer> blockOffsets(CharacterSpec spec) {
+    List<ControllerSpec> ordered = new ArrayList<>(spec.controllers());
+    for (ControllerSpec c : spec.controllers()) {
+      if (c.deep() != null) {
+        ordered.add(c.deep().controller());
+      }
+    }
     Map<String, Integer> offsets = new HashMap<>();
     int next = 0;
-    for (ControllerSpec c : spec.controllers()) {
+    for (ControllerSpec c : ordered) {
       if (!offsets.containsKey(c.block())) {
         offsets.put(c.block(), next);
         next += c.freeSlots().size();
@@ -166,8 +190,8 @@ public final class Swimmer {
   /**
    * Computes and applies every joint torque for character time {@code t} (s). Also totals this step's energy:
    * the sum of |tau_j| (correction 8) and the original's |sum of signed PD torques| + sum of |motor torques|.
-   * Drives with feedback see the root's orientation error wrap(theta - theta_0), angular velocity and depth
-   * (surface height - root centre y) at the start of the step.
+   * Drives with feedback or a deep gait see the root's orientation error wrap(theta - theta_0), angular velocity
+   * and depth (surface height - root centre y) at the start of the step.
    */
   public void actuate(double t) {
     double sum = 0;

@@ -44,7 +44,10 @@ public final class CharacterLoader {
       Set.of("name", "parent", "child", "anchor", "limits", "copies", "legacy");
   private static final Set<String> CONTROLLER =
       Set.of("joint", "trajectory", "motor", "params", "phase", "kp", "kd", "phaseShift", "meanShift",
-          "reaction", "passive", "feedback", "legacy");
+          "reaction", "passive", "feedback", "deep", "legacy");
+  /** A deep gait: a trajectory controller of the same joint (no joint, motor or deep gait of its own) + depths. */
+  private static final Set<String> DEEP =
+      Set.of("trajectory", "params", "phase", "kp", "kd", "phaseShift", "feedback", "depths");
   private static final Set<String> FEEDBACK = Set.of("angle", "rate", "depth");
   private static final Set<String> BASIS = Set.of("type", "terms", "degree", "maxTorque", "map");
   private static final Set<String> MAPPING = Set.of("fixed", "scale", "offset", "abs", "floor");
@@ -329,7 +332,33 @@ public final class CharacterLoader {
   }
 
   private static ControllerSpec controller(JsonNodes c) {
-    String joint = c.text("joint");
+    ControllerSpec surface = controller(c, c.text("joint"), c.text("params", c.text("joint")));
+    if (!c.has("deep")) {
+      return surface;
+    }
+    JsonNodes d = c.get("deep").requireObject(DEEP);
+    if (surface.kind() != ControllerSpec.Kind.TRAJECTORY) {
+      throw c.get("deep").error("only a trajectory controller can have a deep gait");
+    }
+    if (!d.has("depths")) {
+      throw d.error("needs \"depths\": [from, to], the root depths (m) over which the deep gait takes over");
+    }
+    Point depths = d.get("depths").point();
+    if (!(depths.x() < depths.y())) {
+      throw d.get("depths").error("from must be < to, were " + depths.x() + ", " + depths.y());
+    }
+    ControllerSpec deep = controller(d, surface.joint(), d.text("params", surface.block() + "Deep"));
+    if (deep.block().equals(surface.block())) {
+      throw d.get("params").error("the deep gait needs its own parameter block, not '" + surface.block() + "'");
+    }
+    return new ControllerSpec(surface.joint(), surface.kind(), surface.block(), surface.basis(),
+        surface.phaseJoint(), surface.kp(), surface.kd(), surface.maxTorque(), surface.phaseShift(),
+        surface.meanShift(), surface.reaction(), surface.passive(), surface.feedback(),
+        new DeepGait(depths.x(), depths.y(), deep));
+  }
+
+  /** One controller of {@code joint} reading block {@code block} (the object's own fields otherwise). */
+  private static ControllerSpec controller(JsonNodes c, String joint, String block) {
     boolean traj = c.has("trajectory");
     if (traj == c.has("motor")) {
       throw c.error("needs exactly one of trajectory or motor");
@@ -367,7 +396,7 @@ public final class CharacterLoader {
       }
       feedback = feedback(c.get("feedback"));
     }
-    return new ControllerSpec(joint, kind, c.text("params", joint), basis, phaseJoint, kp, kd, maxTorque,
+    return new ControllerSpec(joint, kind, block, basis, phaseJoint, kp, kd, maxTorque,
         c.number("phaseShift", 0), c.number("meanShift", 0), c.bool("reaction", true), c.bool("passive", false),
         feedback);
   }
@@ -548,15 +577,31 @@ public final class CharacterLoader {
       if (c.phaseJoint() != null && !joints.contains(c.phaseJoint())) {
         throw n.get("phase").error("unknown joint '" + c.phaseJoint() + "'");
       }
+      if (c.deep() != null) {
+        String deepPhase = c.deep().controller().phaseJoint();
+        if (deepPhase != null && !joints.contains(deepPhase)) {
+          throw n.get("deep").get("phase").error("unknown joint '" + deepPhase + "'");
+        }
+      }
     }
   }
 
-  /** Slots of every parameter block in order of first use; shared blocks must have the same slots. */
+  /**
+   * Slots of every parameter block in order of first use, the deep gaits' blocks after all the others (so a
+   * character that adds deep gaits keeps its surface stroke's slots in place); shared blocks must have the same
+   * slots.
+   */
   private static ParameterLayout layout(Parts p, List<Integer> unused) {
     List<String> names = new ArrayList<>();
     Map<String, List<String>> blocks = new LinkedHashMap<>();
-    for (int i = 0; i < p.controllers.size(); i++) {
-      ControllerSpec c = p.controllers.get(i);
+    int n = p.controllers.size();
+    for (int k = 0; k < 2 * n; k++) {
+      int i = k % n;
+      ControllerSpec c = k < n ? p.controllers.get(i) : p.controllers.get(i).deep() == null ? null
+          : p.controllers.get(i).deep().controller();
+      if (c == null) {
+        continue;
+      }
       List<String> slots = c.freeSlots();
       List<String> seen = blocks.get(c.block());
       if (seen == null) {

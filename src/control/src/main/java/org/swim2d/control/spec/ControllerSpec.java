@@ -20,6 +20,7 @@ package org.swim2d.control.spec;
  * @param passive true: no torque at all (the original's torque-motor humans, legacy {@code human-motors})
  * @param feedback balance and depth feedback added to the reference angle (trajectory only; {@link
  *     FeedbackSpec#NONE} for none)
+ * @param deep the joint's gait for when the swimmer is deep, blended in by root depth; null for none
  */
 public record ControllerSpec(
     String joint,
@@ -34,11 +35,20 @@ public record ControllerSpec(
     double meanShift,
     boolean reaction,
     boolean passive,
-    FeedbackSpec feedback) {
+    FeedbackSpec feedback,
+    DeepGait deep) {
   public ControllerSpec {
     if (feedback == null) {
       feedback = FeedbackSpec.NONE;
     }
+  }
+
+  /** The same controller with no deep gait: what the deep gait itself is built from. */
+  public ControllerSpec(String joint, Kind kind, String block, BasisSpec basis, String phaseJoint, Mapping kp,
+      Mapping kd, double maxTorque, double phaseShift, double meanShift, boolean reaction, boolean passive,
+      FeedbackSpec feedback) {
+    this(joint, kind, block, basis, phaseJoint, kp, kd, maxTorque, phaseShift, meanShift, reaction, passive,
+        feedback, null);
   }
 
   /**
