@@ -69,7 +69,7 @@ public final class Figures {
       parts.add(new SceneStrip.Part("paddle", "speed" + k, p, TraceChart.COLORS[k - 1], "speed" + k));
     }
     String name = "paddle-speed-strip.png";
-    new SceneStrip(library, 900, 170).write("paddle speed1 (red), speed2 (green), speed3 (blue): params/"
+    new SceneStrip(library, 900, 230).write("paddle speed1 (red), speed2 (green), speed3 (blue): params/"
         + "paddle_speed1..3.csv", parts, new double[] {0, 2.5, 5, 7.5, 10}, images.resolve(name));
     return name;
   }
@@ -87,7 +87,7 @@ public final class Figures {
       parts.add(new SceneStrip.Part("tadpole", exps[k], p, TraceChart.COLORS[k], labels[k]));
     }
     String name = "tadpole-iterations-strip.png";
-    new SceneStrip(library, 900, 150).write("tadpole after 1 (red), 5 (green) and 50 (blue) CMA-ES iterations",
+    new SceneStrip(library, 900, 230).write("tadpole after 1 (red), 5 (green) and 50 (blue) CMA-ES iterations",
         parts, new double[] {0, 2.5, 5, 7.5, 10}, images.resolve(name));
     return name;
   }

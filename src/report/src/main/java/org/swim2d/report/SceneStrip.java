@@ -131,11 +131,14 @@ public final class SceneStrip {
       for (int s = 0; s < dry.episode().swimmerCount(); s++) {
         var sw = dry.episode().swimmer(s);
         for (int b = 0; b < sw.bodyCount(); b++) {
-          var p = sw.body(b).getPosition();
-          minX = Math.min(minX, p.x);
-          maxX = Math.max(maxX, p.x);
-          minY = Math.min(minY, p.y);
-          maxY = Math.max(maxY, p.y);
+          // the shapes' bounding boxes, not the centres: a long paddle must not be cut at the frame's edge
+          for (var fx = sw.body(b).getFixtureList(); fx != null; fx = fx.getNext()) {
+            var box = fx.getAABB(0);
+            minX = Math.min(minX, box.lowerBound.x);
+            maxX = Math.max(maxX, box.upperBound.x);
+            minY = Math.min(minY, box.lowerBound.y);
+            maxY = Math.max(maxY, box.upperBound.y);
+          }
         }
       }
       if (k < steps && !dry.step()) {
