@@ -74,5 +74,17 @@ for e in $EXPERIMENTS; do
       "${ORIGINAL[$e]}" "$below/$n"
   done
 done
+# The landscape near the start: the original found speed2 costs <= 672 within its first 66 evaluations in 2 of its
+# 5 runs (671.6 at #44, 662.6 at #66; facts 13.2). How often does a run here, by the same evaluation count?
+echo
+printf "%-14s %-9s %26s %26s\n" experiment strategy "best by eval 66 (min/med)" "runs <= 672 by eval 66"
+for s in $STRATEGIES; do
+  early=$(for seed in $SEEDS; do
+    awk -F, 'NR > 1 && $3 <= 66 { b = $4 } END { print b }' "$OUT/$s/seed$seed/paddle_speed2/history.csv"
+  done | sort -g)
+  n=$(echo "$early" | grep -c .)
+  hits=$(echo "$early" | awk '$1 <= 672' | grep -c . || true)
+  printf "%-14s %-9s %26s %26s\n" "paddle speed2" "$s" "$(echo "$early" | head -1 | xargs printf %.1f) / $(echo "$early" | stats | cut -d" " -f1)" "$hits/$n (original: 2/5)"
+done
 echo
 echo "per-seed costs: $OUT/<strategy>/seed<S>/paddle_<experiment>/params.csv; $(( $(date +%s) - start )) s"
