@@ -6,9 +6,10 @@
 # characters: humanCrawlSwim and humanFlySwim (default: both). Each is optimized with the settings its curated
 # file was made with (the character's default experiment, RESTARTS restarts, seed 1: deterministic for any thread
 # count), then replayed with `evaluate --json` for 10 s and checked, PASS/FAIL per criterion:
-#   both, default fluid: mean_speed >= 0.5, min_window_speed_2s > 0, max_abs_angle_deviation < 0.5, max_depth <= 0.5;
-#   humanCrawlSwim also with --density 0.88 / 1.32, --drag 0.56 / 0.84 and their four combinations: mean_speed >= 0.3
-#   (humanFlySwim's robustness is printed for information only).
+#   default fluid: mean_speed and net_speed >= 0.5, min_window_speed_2s > 0, max_abs_angle_deviation < 0.5,
+#   max_depth <= 0.5; with --density 0.88 / 1.32, --drag 0.56 / 0.84 and their four combinations: mean_speed and
+#   net_speed >= 0.3. (mean_speed integrates the torso's velocity, net_speed is final_x / 10 s: JBox2D's position
+#   correction can move a fast stroke back while its velocity says forward, so both must pass.)
 # Exit status 0 only if every criterion passes. Needs dist/swim-optimize.jar (built with `mvn -B -q -DskipTests
 # package` if missing). No other tools than bash, sed, awk and java.
 set -euo pipefail
@@ -37,15 +38,14 @@ check() { # name value op bound
   if awk -v v="$2" -v b="$4" "BEGIN { exit !(v $3 b) }"; then r=PASS; else r=FAIL; fails=$((fails + 1)); fi
   printf '%-4s  %-52s %12.4f %s %s\n' "$r" "$1" "$2" "$3" "$4"
 }
-info() { printf 'info  %-52s %12.4f\n' "$1" "$2"; }
 fluids=("--density 0.88" "--density 1.32" "--drag 0.56" "--drag 0.84" "--density 0.88 --drag 0.56"
   "--density 0.88 --drag 0.84" "--density 1.32 --drag 0.56" "--density 1.32 --drag 0.84")
 
 start=$(date +%s)
 for character in "${characters[@]}"; do
   case "$character" in
-    humanCrawlSwim) restarts=2; seed=1; robust=1 ;;
-    humanFlySwim) restarts=2; seed=1; robust=0 ;;
+    humanCrawlSwim) restarts=2; seed=1 ;;
+    humanFlySwim) restarts=2; seed=1 ;;
     *) echo "unknown character '$character' (known: humanCrawlSwim, humanFlySwim)" >&2; exit 2 ;;
   esac
   dir="$out/$character"
@@ -57,17 +57,15 @@ for character in "${characters[@]}"; do
   evaluate() { java -jar "$jar" evaluate "$character" "$params" --seconds 10 --json "$@"; }
   j=$(evaluate)
   check "$character mean_speed (10 s)" "$(value mean_speed "$j")" ">=" 0.5
+  check "$character net_speed (final_x / 10 s)" "$(value net_speed "$j")" ">=" 0.5
   check "$character min_window_speed_2s" "$(value min_window_speed_2s "$j")" ">" 0
   check "$character max_abs_angle_deviation (rad)" "$(value max_abs_angle_deviation "$j")" "<" 0.5
   check "$character max_depth (m)" "$(value max_depth "$j")" "<=" 0.5
   for flags in "${fluids[@]}"; do
     # shellcheck disable=SC2086
     j=$(evaluate $flags)
-    if [ "$robust" = 1 ]; then
-      check "$character mean_speed $flags" "$(value mean_speed "$j")" ">=" 0.3
-    else
-      info "$character mean_speed $flags" "$(value mean_speed "$j")"
-    fi
+    check "$character mean_speed $flags" "$(value mean_speed "$j")" ">=" 0.3
+    check "$character net_speed $flags" "$(value net_speed "$j")" ">=" 0.3
   done
 done
 echo "== $fails criteria failed; total $(( $(date +%s) - start )) s"
