@@ -34,8 +34,8 @@ class CharacterFilesTest {
     "humanCrawl, 35, 10, 9, 1",
     "humanFlyRefTraj, 16, 10, 9, 1",
     "humanCrawlRefTraj, 16, 10, 9, 1",
-    "humanCrawlSwim, 41, 10, 9, 1",
-    "humanFlySwim, 41, 10, 9, 1",
+    "humanCrawlSwim, 97, 10, 9, 1",
+    "humanFlySwim, 46, 10, 9, 1",
     "fish, 12, 5, 4, 2"
   })
   void dimensionsBodiesJointsAndExperiments(String id, int dims, int bodies, int joints, int experiments) {

@@ -46,7 +46,10 @@ class RegressionTest {
     "tadpoleSineMotor.csv, tadpoleSineMotor, default, 0.0058574676513671875, 4.994142532348633",
     "tadpole_highIters.csv, tadpole, highIters, 0.0005879402160644531, 5.0005879402160645",
     "tadpole_lowIters.csv, tadpole, lowIters, 4.264817178249359, 0.7351828217506409",
-    "tadpole_medIters.csv, tadpole, medIters, 1.9618189334869385, 3.0381810665130615"
+    "tadpole_medIters.csv, tadpole, medIters, 1.9618189334869385, 3.0381810665130615",
+    // the swimming humans of issue 6 (scripts/human-swim.sh, docs/human.md): robust costs over four fluids
+    "humanFlySwim.csv, humanFlySwim, default, 227.28161716245467, 7.514127731323242",
+    "humanCrawlSwim.csv, humanCrawlSwim, default, 453.19485604296204, 7.833211898803711"
   })
   void replayGivesTheGoldenCostAndDisplacement(String file, String character, String experiment, double cost,
       double displacement) {
