@@ -34,7 +34,7 @@ class CharacterFilesTest {
     "humanCrawl, 35, 10, 9, 1",
     "humanFlyRefTraj, 16, 10, 9, 1",
     "humanCrawlRefTraj, 16, 10, 9, 1",
-    "humanCrawlSwim, 97, 10, 9, 1",
+    "humanCrawlSwim, 117, 10, 9, 1",
     "humanFlySwim, 46, 10, 9, 1",
     "fish, 12, 5, 4, 2"
   })

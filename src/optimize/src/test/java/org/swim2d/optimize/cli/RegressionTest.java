@@ -49,7 +49,7 @@ class RegressionTest {
     "tadpole_medIters.csv, tadpole, medIters, 1.9618189334869385, 3.0381810665130615",
     // the swimming humans of issue 6 (scripts/human-swim.sh, docs/human.md): robust costs over four fluids
     "humanFlySwim.csv, humanFlySwim, default, 227.28161716245467, 7.514127731323242",
-    "humanCrawlSwim.csv, humanCrawlSwim, default, 453.19485604296204, 7.833211898803711"
+    "humanCrawlSwim.csv, humanCrawlSwim, default, 422.61658920082675, 8.893110275268555"
   })
   void replayGivesTheGoldenCostAndDisplacement(String file, String character, String experiment, double cost,
       double displacement) {
