@@ -159,4 +159,35 @@ class HudCostTest {
       assertEquals(expected, swimmers.get(i - 1).cost(), 0.0, "paddle speed" + i);
     }
   }
+
+  /**
+   * The HUD shows the deep gait's weight of a character that has one: 0 at the surface in water, 1 once the crawl
+   * has sunk in a fluid 20 % lighter (its torso passes 0.8 m at 1.82 s); none (NaN) for a character without.
+   */
+  @org.junit.jupiter.api.Test
+  void theHudShowsTheDeepGaitTakingOver() throws Exception {
+    Path crawl = TestFiles.root().resolve("params/humanCrawlSwim.csv");
+    SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
+    assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
+        new org.swim2d.gui.scene.ScenePart("humanCrawlSwim", "default", crawl, null)),
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
+    app.setPaused(true);
+    for (int k = 0; k < 180; k++) {
+      app.stepOnce();
+    }
+    assertEquals(0.0, app.simulation().hud().swimmers().get(0).deepGait(), 0.0, "water: the surface stroke");
+    app.setFluid(app.fluid().withDensity(0.88));
+    app.reset();
+    for (int k = 0; k < 180; k++) {
+      app.stepOnce();
+    }
+    assertEquals(1.0, app.simulation().hud().swimmers().get(0).deepGait(), 0.0, "sunk after 3 s: the deep gait");
+
+    Path tadpole = TestFiles.root().resolve("params/tadpole.csv");
+    assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
+        new org.swim2d.gui.scene.ScenePart("tadpole", "default", tadpole, null)),
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
+    app.stepOnce();
+    assertTrue(Double.isNaN(app.simulation().hud().swimmers().get(0).deepGait()), "no deep gait");
+  }
 }

@@ -182,6 +182,17 @@ public final class Simulation {
     return atEnd;
   }
 
+  /** The largest deep-gait weight over {@code s}'s joints in the last step, NaN if it has no deep gait. */
+  private static double deepGaitWeight(Swimmer s) {
+    double w = Double.NaN;
+    for (int d = 0; d < s.driveCount(); d++) {
+      if (s.drive(d).hasDeepGait()) {
+        w = Double.isNaN(w) ? s.drive(d).lastDeepWeight() : Math.max(w, s.drive(d).lastDeepWeight());
+      }
+    }
+    return w;
+  }
+
   /** The HUD's numbers now. */
   public HudState hud() {
     List<SwimmerStats> list = new ArrayList<>();
@@ -191,7 +202,7 @@ public final class Simulation {
       String name = p.experiment().isDefault() ? p.spec().id() : p.spec().id() + " " + p.experiment().name();
       list.add(new SwimmerStats(name, p.color(), s.root().getPosition().x - s.startX(),
           s.root().getLinearVelocity().x, stats[i].meanSpeed(), stats[i].energy(), stats[i].maxAngleDeviation(),
-          costs[i].terms(episode).total()));
+          costs[i].terms(episode).total(), deepGaitWeight(s)));
     }
     CostTerms terms = null;
     double total = Double.NaN;

@@ -13,6 +13,8 @@ import java.awt.Color;
  * @param energy sum over steps and joints of |tau_j| so far, N·m
  * @param maxAngleDeviation largest |theta - theta_0| of the root so far, rad
  * @param cost its own experiment's cost so far (paper eq. 9)
+ * @param deepGait weight of its deep gait now, 0 (surface stroke) to 1 (deep gait), the largest over its joints;
+ *     NaN if it has none
  */
 public record SwimmerStats(String name, Color color, double x, double speed, double meanSpeed, double energy,
-    double maxAngleDeviation, double cost) {}
+    double maxAngleDeviation, double cost, double deepGait) {}

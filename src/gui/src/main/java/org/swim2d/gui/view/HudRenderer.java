@@ -53,7 +53,8 @@ public final class HudRenderer {
     lines.add(new Line(String.format("t = %6.2f s  / %.0f s    %sx", h.time(), h.episodeSeconds(), speed(ov.speed())),
         Palette.TEXT));
     for (SwimmerStats s : h.swimmers()) {
-      lines.add(new Line(String.format("%-18s x %7.3f m  v %6.3f m/s", clip(s.name(), 18), s.x(), s.speed()),
+      lines.add(new Line(String.format("%-18s x %7.3f m  v %6.3f m/s", clip(s.name(), 18), s.x(), s.speed())
+          + (Double.isNaN(s.deepGait()) ? "" : String.format("  deep gait %3.0f %%", 100 * s.deepGait())),
           s.color()));
       lines.add(new Line(String.format("%-18s mean v %6.3f m/s  energy %9.2f", "", s.meanSpeed(), s.energy())
           + (h.swimmers().size() > 1 ? String.format("  cost %.5g", s.cost()) : ""), Palette.TEXT_DIM));
