@@ -1,6 +1,5 @@
 package org.swim2d.control;
 
-import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -32,7 +31,7 @@ public final class Swimmer {
   private final float startY;
   private final float startAngle;
   private final PhaseSource.JointAngles jointAngles;
-  private final boolean feedback;
+  private final boolean readsRootState;
   private final double surface;
 
   private double stepEnergy;
@@ -54,7 +53,7 @@ public final class Swimmer {
     for (JointDrive d : drives) {
       any |= d.hasFeedback() || d.hasDeepGait();
     }
-    this.feedback = any;
+    this.readsRootState = any;
   }
 
   /**
@@ -101,13 +100,11 @@ public final class Swimmer {
       ControllerSpec c = cs.get(i);
       int ji = spec.jointIndex(c.joint());
       RevoluteJoint joint = joints[ji];
-      double[] values = c.basis().values(params, offsets.get(c.block()));
-      PhaseSource phase =
-          c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
       boolean reaction = c.reaction() || !legacy.contains(Legacy.REACTION_TORQUE);
       boolean passive = c.passive() && legacy.contains(Legacy.HUMAN_MOTORS);
       if (c.kind() == ControllerSpec.Kind.MOTOR) {
-        drives[i] = JointDrive.motor(ji, joint, phase, motor(c, values, !legacy.contains(Legacy.MOTOR_CLIP)),
+        drives[i] = JointDrive.motor(ji, joint, phase(spec, c),
+            motor(c, c.basis().values(params, offsets.get(c.block())), !legacy.contains(Legacy.MOTOR_CLIP)),
             reaction, passive);
       } else if (c.deep() == null) {
         drives[i] = JointDrive.tracking(ji, joint, reference(spec, c, params, offsets, legacy), reaction, passive);
@@ -120,33 +117,27 @@ public final class Swimmer {
     return new Swimmer(spec, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())], surface);
   }
 
+  /** The phase input of controller {@code c}: time, or the angle of its phase joint. */
+  private static PhaseSource phase(CharacterSpec spec, ControllerSpec c) {
+    return c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
+  }
+
   /** The PD reference of trajectory controller {@code c}: its trajectory, phase, gains and feedback. */
   private static JointDrive.Reference reference(CharacterSpec spec, ControllerSpec c, double[] params,
       Map<String, Integer> offsets, Set<Legacy> legacy) {
     int offset = offsets.get(c.block());
-    double[] values = c.basis().values(params, offset);
-    PhaseSource phase =
-        c.phaseJoint() == null ? PhaseSource.time() : PhaseSource.jointAngle(spec.jointIndex(c.phaseJoint()));
     double[] pd = c.pdGains(params, offset);
-    return new JointDrive.Reference(phase, trajectory(c, values),
+    return new JointDrive.Reference(phase(spec, c), trajectory(c, c.basis().values(params, offset)),
         new PdController(pd[0], pd[1], legacy.contains(Legacy.PD_SIGN)), c.feedback().values(params,
             offset + c.feedbackOffset()));
   }
 
-  /**
-   * Offset of each parameter block in the vector, in order of first use, the deep gaits' blocks after the others
-   * (as the loader built the layout).
-   */
+  /** Offset of each parameter block in the vector, in {@link ControllerSpec#inParameterOrder} (as the layout). */
   static Map<String, Integer> blockOffsets(CharacterSpec spec) {
-    List<ControllerSpec> ordered = new ArrayList<>(spec.controllers());
-    for (ControllerSpec c : spec.controllers()) {
-      if (c.deep() != null) {
-        ordered.add(c.deep().controller());
-      }
-    }
     Map<String, Integer> offsets = new HashMap<>();
     int next = 0;
-    for (ControllerSpec c : ordered) {
+    for (ControllerSpec.Owned o : ControllerSpec.inParameterOrder(spec.controllers())) {
+      ControllerSpec c = o.controller();
       if (!offsets.containsKey(c.block())) {
         offsets.put(c.block(), next);
         next += c.freeSlots().size();
@@ -200,7 +191,7 @@ public final class Swimmer {
     double error = 0;
     double rate = 0;
     double depth = 0;
-    if (feedback) {
+    if (readsRootState) {
       error = Angles.wrap((double) root.getAngle() - startAngle);
       rate = root.getAngularVelocity();
       depth = surface - root.getPosition().y;

@@ -594,14 +594,9 @@ public final class CharacterLoader {
   private static ParameterLayout layout(Parts p, List<Integer> unused) {
     List<String> names = new ArrayList<>();
     Map<String, List<String>> blocks = new LinkedHashMap<>();
-    int n = p.controllers.size();
-    for (int k = 0; k < 2 * n; k++) {
-      int i = k % n;
-      ControllerSpec c = k < n ? p.controllers.get(i) : p.controllers.get(i).deep() == null ? null
-          : p.controllers.get(i).deep().controller();
-      if (c == null) {
-        continue;
-      }
+    for (ControllerSpec.Owned o : ControllerSpec.inParameterOrder(p.controllers)) {
+      ControllerSpec c = o.controller();
+      int i = o.owner();
       List<String> slots = c.freeSlots();
       List<String> seen = blocks.get(c.block());
       if (seen == null) {

@@ -43,6 +43,30 @@ public record ControllerSpec(
     }
   }
 
+  /**
+   * A controller that reads a parameter block, with the index of the controller (of the character's list) it
+   * belongs to: the controller itself, or its deep gait.
+   */
+  public record Owned(ControllerSpec controller, int owner) {}
+
+  /**
+   * Every controller that reads a parameter block, in the vector's order: the controllers as listed, then their
+   * deep gaits (so adding deep gaits leaves the surface stroke's slots where they were). The loader lays the
+   * blocks out in this order and the {@link org.swim2d.control.Swimmer} reads them back in it.
+   */
+  public static java.util.List<Owned> inParameterOrder(java.util.List<ControllerSpec> controllers) {
+    java.util.List<Owned> ordered = new java.util.ArrayList<>();
+    for (int i = 0; i < controllers.size(); i++) {
+      ordered.add(new Owned(controllers.get(i), i));
+    }
+    for (int i = 0; i < controllers.size(); i++) {
+      if (controllers.get(i).deep() != null) {
+        ordered.add(new Owned(controllers.get(i).deep().controller(), i));
+      }
+    }
+    return ordered;
+  }
+
   /** The same controller with no deep gait: what the deep gait itself is built from. */
   public ControllerSpec(String joint, Kind kind, String block, BasisSpec basis, String phaseJoint, Mapping kp,
       Mapping kd, double maxTorque, double phaseShift, double meanShift, boolean reaction, boolean passive,

@@ -21,11 +21,6 @@ public record DeepGait(double from, double to, ControllerSpec controller) {
   }
 
   /** The deep gait's weight at root depth {@code depth}: 0 above {@code from}, 1 below {@code to}, smoothstep between. */
-  public double weight(double depth) {
-    return weight(depth, from, to);
-  }
-
-  /** {@link #weight(double)} without a record (the drive keeps the two numbers). */
   public static double weight(double depth, double from, double to) {
     if (depth <= from) {
       return 0;
