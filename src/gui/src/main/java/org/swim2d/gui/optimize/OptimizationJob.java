@@ -2,7 +2,6 @@ package org.swim2d.gui.optimize;
 
 import java.nio.file.Path;
 import java.time.ZonedDateTime;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import org.swim2d.control.EpisodeSettings;
@@ -13,14 +12,14 @@ import org.swim2d.gui.scene.SceneLoader;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.run.RunDirectory;
+import org.swim2d.optimize.run.RunJournal;
 import org.swim2d.optimize.run.RunRecord;
-import org.swim2d.optimize.run.RunTimes;
 import org.swim2d.optimize.search.Cancellation;
 import org.swim2d.optimize.search.CmaesSearch;
 import org.swim2d.optimize.search.GenerationStats;
 import org.swim2d.optimize.search.HistoryRecorder;
 import org.swim2d.optimize.search.Objective;
-import org.swim2d.optimize.search.RestartResult;
+import org.swim2d.optimize.search.ResumePoint;
 import org.swim2d.optimize.search.SearchListener;
 import org.swim2d.optimize.search.SearchResult;
 import org.swim2d.optimize.search.SearchSettings;
@@ -29,8 +28,8 @@ import org.swim2d.optimize.search.SearchSettings;
  * One optimization started from the window: the optimize module's {@link CmaesSearch} on a background thread,
  * with the command line's objective (one {@link Evaluator} episode per candidate, a blown-up one +infinity) and
  * settings, its progress and every improvement passed to a listener, and the run folder written as the command
- * line writes it: a checkpoint after each completed restart, and the whole folder at the end or on {@link #stop()},
- * which keeps the best found so far.
+ * line writes it (the same {@link RunJournal}): a checkpoint after every generation, and the whole folder at the
+ * end or on {@link #stop()}, which keeps the best found so far; {@code swim-optimize --resume} continues it.
  */
 public final class OptimizationJob {
   /** Hears the search; calls come from the search's threads. */
@@ -135,10 +134,7 @@ public final class OptimizationJob {
     Evaluator evaluator = new Evaluator(character, experiment, episode);
     Objective objective = evaluator::cost;
     RunDirectory dir = RunDirectory.create(folder);
-    RunTimes.Clock clock = RunTimes.start();
     SearchListener live = new SearchListener() {
-      private final List<RestartResult> done = new ArrayList<>();
-
       @Override
       public void onGeneration(GenerationStats stats) {
         listener.generation(stats);
@@ -148,20 +144,15 @@ public final class OptimizationJob {
       public void onImprovement(int restart, double cost, double[] x) {
         listener.improved(restart, cost, x);
       }
-
-      @Override
-      public void onRestartDone(RestartResult r) {
-        if (r.completed() && !cancellation.isCancelled()) {
-          done.add(r);
-          record.write(dir, evaluator, new SearchResult(done, true), history.rows(), clock.stop(), null);
-        }
-      }
     };
     CmaesSearch cmaes = new CmaesSearch(search, character.layout().size());
-    SearchResult result = cmaes.run(objective, SearchListener.all(history, live), cancellation, List.of());
-    EpisodeResult best = record.write(dir, evaluator, result, history.rows(), clock.stop(),
-        character.id() + " " + experiment.name() + ", seed " + search.seed());
-    return new Outcome(result, folder, best);
+    SearchResult result;
+    try (RunJournal journal = new RunJournal(dir, record, evaluator, ResumePoint.NONE, List.of(), null)) {
+      result = cmaes.run(objective, SearchListener.all(history, journal, live), cancellation, ResumePoint.NONE);
+      EpisodeResult best = journal.finish(result, character.id() + " " + experiment.name() + ", seed "
+          + search.seed());
+      return new Outcome(result, folder, best);
+    }
   }
 
   /** Every generation so far, by restart then generation. */

@@ -33,10 +33,13 @@ import org.swim2d.optimize.run.RunInfo;
 import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.RunSubject;
 import org.swim2d.optimize.run.RunTimes;
+import org.swim2d.optimize.run.RunJournal;
 import org.swim2d.optimize.search.Cancellation;
+import org.swim2d.optimize.search.EvaluationPool;
+import org.swim2d.optimize.search.RestartState;
+import org.swim2d.optimize.search.ResumePoint;
 import org.swim2d.optimize.search.CmaesSearch;
 import org.swim2d.optimize.search.GenerationStats;
-import org.swim2d.optimize.search.HistoryRecorder;
 import org.swim2d.optimize.search.Objective;
 import org.swim2d.optimize.search.RestartResult;
 import org.swim2d.optimize.search.SearchListener;
@@ -45,13 +48,14 @@ import org.swim2d.optimize.search.SearchSettings;
 
 /**
  * One call of the optimize command: its character-experiment pairs ("jobs"), each checked completely before any
- * file is written, then run in parallel, each into its own run folder.
+ * file is written, then run at once, each into its own run folder, all on one {@link EvaluationPool} of
+ * {@code --threads} workers (pairs, restarts and the candidates of each generation share it).
  *
  * <p>A job's objective is one episode per candidate ({@link Evaluator}); a blown-up simulation returns +infinity,
- * which the search turns into its finite penalty and counts (run.json {@code penalisedEvaluations}). After each
- * completed restart the run folder is rewritten as a checkpoint (run.json says interrupted until the end), so
- * even a killed run can be resumed. Ctrl-C cancels every search through a shutdown hook, which waits until the
- * best-so-far is written.
+ * which the search turns into its finite penalty and counts (run.json {@code penalisedEvaluations}). The run
+ * folder is kept a checkpoint by a {@link RunJournal} (after every generation of the default engine, after every
+ * restart of Commons), so a killed run resumes from where it was. Ctrl-C cancels every search through a
+ * shutdown hook, which waits until the best-so-far is written: the same state a kill leaves, plus the summary.
  */
 final class Optimization {
   /** How long the shutdown hook waits for the best-so-far to be written. */
@@ -62,7 +66,7 @@ final class Optimization {
 
   /** One pair to optimize and everything decided about it before it runs. */
   record Job(CharacterSpec character, ExperimentSpec experiment, String characterFile, EpisodeSettings episode,
-      SearchSettings search, Path folder, List<RestartResult> completed, List<GenerationStats> history,
+      SearchSettings search, Path folder, ResumePoint resume, List<GenerationStats> history, RunTimes before,
       boolean resumed) {
     String label() {
       return character.id() + " " + experiment.name();
@@ -78,12 +82,12 @@ final class Optimization {
 
   private final SwimOptimize command;
   private final List<Job> jobs;
-  private final int parallel;
+  private final int threads;
 
-  private Optimization(SwimOptimize command, List<Job> jobs, int parallel) {
+  private Optimization(SwimOptimize command, List<Job> jobs, int threads) {
     this.command = command;
     this.jobs = jobs;
-    this.parallel = parallel;
+    this.threads = threads;
   }
 
   /** The jobs of {@code <character> [<experiment>...]}, validated; nothing is written yet. */
@@ -92,8 +96,6 @@ final class Optimization {
     int threads = c.threads();
     CharacterLibrary library = CharacterLibrary.locate();
     List<Targets.Target> targets = Targets.parse(library, c.words, episode.legacy());
-    int parallel = Math.min(threads, targets.size());
-    int perJob = Math.max(1, threads / parallel);
     ZonedDateTime now = ZonedDateTime.now();
     Path runs = Paths.get("runs");
     List<Job> jobs = new ArrayList<>();
@@ -101,7 +103,7 @@ final class Optimization {
     for (Targets.Target t : targets) {
       SearchSettings s;
       try {
-        s = c.apply(experimentSettings(t.experiment()), perJob);
+        s = c.apply(experimentSettings(t.experiment()), threads);
       } catch (IllegalArgumentException e) { // e.g. an IPOP population that overflows
         throw new InputException(e.getMessage());
       }
@@ -118,10 +120,10 @@ final class Optimization {
         throw new InputException(folder + ": two pairs would write the same run folder");
       }
       folders.add(folder.toAbsolutePath().normalize());
-      jobs.add(new Job(t.character(), t.experiment(), RunRecord.characterFile(t.character(), library), episode, s, folder,
-          List.of(), List.of(), false));
+      jobs.add(new Job(t.character(), t.experiment(), RunRecord.characterFile(t.character(), library), episode, s,
+          folder, ResumePoint.NONE, List.of(), null, false));
     }
-    return new Optimization(c, jobs, parallel);
+    return new Optimization(c, jobs, threads);
   }
 
   /** The job of {@code --resume DIR}, rebuilt from DIR/run.json. */
@@ -139,7 +141,8 @@ final class Optimization {
     RunInfo info = RunDirectory.readRunInfo(dir);
     Path json = dir.resolve(RunDirectory.RUN_JSON);
     if (!info.outcome().interrupted()) {
-      throw new InputException(json + ": the run completed; there is nothing to resume");
+      throw new InputException(json + ": the run completed; there is nothing to resume (a finished run is never "
+          + "overwritten)");
     }
     RunSubject subject = info.subject();
     EpisodeSettings episode = episodeFromOptions(json, subject.options());
@@ -154,12 +157,25 @@ final class Optimization {
     SearchSettings s = info.settings().withThreads(c.threads == null ? info.settings().threads() : c.threads());
     check(s, character.layout().size());
     List<RestartResult> completed = info.outcome().completedRestarts();
-    List<GenerationStats> history = RunDirectory.readHistory(dir);
-    Job job = new Job(character, experiment, subject.characterFile(), episode, s, dir, completed, history, true);
-    return new Optimization(c, List.of(job), 1);
+    List<RestartState> states = RunDirectory.readStates(dir).stream()
+        .filter(st -> completed.stream().noneMatch(r -> r.restart() == st.restart())).toList();
+    List<GenerationStats> history = Files.exists(dir.resolve(RunDirectory.HISTORY))
+        ? RunDirectory.readHistory(dir) : List.of();
+    ResumePoint point = new ResumePoint(completed, states);
+    try {
+      new CmaesSearch(s, character.layout().size()).check(point);
+    } catch (IllegalArgumentException e) {
+      throw new InputException(dir + ": " + e.getMessage() + " (a foreign or damaged checkpoint)");
+    }
+    Job job = new Job(character, experiment, subject.characterFile(), episode, s, dir, point, history,
+        info.times(), true);
+    return new Optimization(c, List.of(job), s.threads());
   }
 
-  /** An experiment's search settings, as the original ran it (facts section 8) unless the file says otherwise. */
+  /**
+   * An experiment's search settings, as the original ran it (docs/original.md, "CMA-ES as it ran") unless the
+   * file says otherwise.
+   */
   static SearchSettings experimentSettings(ExperimentSpec e) {
     return SearchSettings.original(e.iterations(), e.stopCost()).withPopulation(e.population())
         .withSigma(e.sigma()).withInitialValue(e.initialValue());
@@ -222,7 +238,10 @@ final class Optimization {
         }
         out.flush();
       }
-      List<Outcome> outcomes = runAll(cancellations);
+      List<Outcome> outcomes;
+      try (EvaluationPool pool = new EvaluationPool(threads)) {
+        outcomes = runAll(cancellations, pool);
+      }
       boolean interrupted = false;
       for (Outcome o : outcomes) {
         summary(out, o);
@@ -240,12 +259,13 @@ final class Optimization {
     }
   }
 
-  private List<Outcome> runAll(List<Cancellation> cancellations) {
+  private List<Outcome> runAll(List<Cancellation> cancellations, EvaluationPool pool) {
     if (jobs.size() == 1) {
-      return List.of(runJob(jobs.get(0), cancellations.get(0)));
+      return List.of(runJob(jobs.get(0), cancellations.get(0), pool));
     }
+    // One thread per pair waits for its search; the work itself runs on the pool.
     AtomicInteger count = new AtomicInteger();
-    ExecutorService pool = Executors.newFixedThreadPool(parallel, r -> {
+    ExecutorService waiters = Executors.newFixedThreadPool(jobs.size(), r -> {
       Thread t = new Thread(r, "swim-optimize-job-" + count.getAndIncrement());
       t.setDaemon(true);
       return t;
@@ -255,7 +275,7 @@ final class Optimization {
       for (int i = 0; i < jobs.size(); i++) {
         Job job = jobs.get(i);
         Cancellation cancel = cancellations.get(i);
-        futures.add(pool.submit(() -> runJob(job, cancel)));
+        futures.add(waiters.submit(() -> runJob(job, cancel, pool)));
       }
       List<Outcome> outcomes = new ArrayList<>();
       RuntimeException failure = null;
@@ -277,43 +297,34 @@ final class Optimization {
       }
       return outcomes;
     } finally {
-      pool.shutdownNow();
+      waiters.shutdownNow();
     }
   }
 
   /** Runs one job into its run folder. */
-  private Outcome runJob(Job job, Cancellation cancel) {
+  private Outcome runJob(Job job, Cancellation cancel, EvaluationPool pool) {
     Evaluator evaluator = new Evaluator(job.character(), job.experiment(), job.episode());
     Objective objective = evaluator::cost;
     CmaesSearch search = new CmaesSearch(job.search(), job.character().layout().size());
-    HistoryRecorder history = job.resumed()
-        ? HistoryRecorder.resuming(job.history(), job.completed()) : new HistoryRecorder();
     RunDirectory dir = RunDirectory.create(job.folder());
     RunTimes.Clock clock = RunTimes.start();
-    SearchListener checkpoint = new SearchListener() {
-      private final List<RestartResult> done = new ArrayList<>(job.completed());
-
-      @Override
-      public void onRestartDone(RestartResult r) {
-        if (r.completed() && !cancel.isCancelled()) {
-          done.add(r);
-          job.record().write(dir, evaluator, new SearchResult(done, true), history.rows(), clock.stop(), null);
-        }
-      }
-    };
-    int toRun = job.search().restarts() - job.completed().size();
+    int toRun = job.search().restarts() - job.resume().completed().size();
     SearchResult result;
+    RunJournal journal = new RunJournal(dir, job.record(), evaluator, job.resume(), job.history(), job.before());
     try (ProgressListener progress = progress(job, toRun)) {
-      result = search.run(objective, SearchListener.all(history, progress, checkpoint), cancel, job.completed());
+      result = search.run(objective, SearchListener.all(journal, progress), cancel, job.resume(), pool);
     } catch (IllegalArgumentException e) {
-      if (job.resumed()) { // the completed restarts do not fit the settings
+      journal.close();
+      if (job.resumed()) { // the completed restarts or checkpoints do not fit the settings
         throw new InputException(job.folder().resolve(RunDirectory.RUN_JSON) + ": " + e.getMessage(), e);
       }
       throw e;
+    } catch (RuntimeException e) {
+      journal.close();
+      throw e;
     }
     RunTimes times = clock.stop();
-    EpisodeResult best = job.record().write(dir, evaluator, result, history.rows(), times,
-        job.label() + ", seed " + job.search().seed());
+    EpisodeResult best = journal.finish(result, job.label() + ", seed " + job.search().seed());
     return new Outcome(job, result, best, times);
   }
 
@@ -336,8 +347,16 @@ final class Optimization {
         s.populationOf(0, n), s.iterations(), restarts, s.seed(),
         command.seed == null && !j.resumed() ? " (default)" : "", s.threads(), s.threads() == 1 ? "" : "s",
         Numbers.brief(s.stopCost()), Legacy.format(j.episode().legacy()), j.folder())
-        + (s.strategy() == SearchSettings.Strategy.COMMONS ? "" : ", strategy " + s.strategy().name().toLowerCase(Locale.ROOT))
-        + (j.resumed() ? " (" + j.completed().size() + " restarts kept)" : "");
+        + (s.strategy() == SearchSettings.Strategy.HANSEN ? "" : ", strategy " + s.strategy().name().toLowerCase(Locale.ROOT))
+        + (j.resumed() ? resumedFrom(j.resume()) : "");
+  }
+
+  private static String resumedFrom(ResumePoint r) {
+    String kept = " (" + r.completed().size() + " restart" + (r.completed().size() == 1 ? "" : "s") + " kept";
+    String from = r.interrupted().stream()
+        .map(s -> "restart " + s.restart() + " from generation " + s.engine().iteration())
+        .collect(java.util.stream.Collectors.joining(", "));
+    return kept + (from.isEmpty() ? "" : "; " + from) + ")";
   }
 
   private static void summary(PrintWriter out, Outcome o) {

@@ -36,8 +36,8 @@ import picocli.CommandLine;
     versionProvider = VersionInfo.class,
     sortOptions = false,
     usageHelpAutoWidth = true,
-    subcommands = {EvaluateCommand.class, ListCommand.class},
-    synopsisSubcommandLabel = "[evaluate | list]",
+    subcommands = {EvaluateCommand.class, ListCommand.class, CmaTraceCommand.class},
+    synopsisSubcommandLabel = "[evaluate | list | cma-trace]",
     description = {
       "Optimizes the controller of a 2-D swimmer with CMA-ES (Humberston 2011, paper eq. 9 as the cost).",
       "",
@@ -54,8 +54,9 @@ import picocli.CommandLine;
       "",
       "Search settings default to the experiment's (the original's: start 0.05 everywhere, sigma 0.2, "
           + "population 4 + floor(3 ln n), diagonal covariance, the experiment's iteration cap and stop "
-          + "cost). The result is bit-identical for a given seed whatever --threads is. Ctrl-C writes the "
-          + "best so far (run.json: interrupted) and --resume DIR continues the run."
+          + "cost), run by Hansen's CMA-ES 0.99.40 as the original did. The result is bit-identical for a given "
+          + "seed whatever --threads is. The run folder is a checkpoint after every generation: after Ctrl-C "
+          + "(run.json: interrupted) or a kill, --resume DIR continues the run to the same result."
     },
     footer = {"", "Examples:",
       "  swim-optimize tadpole",
@@ -69,6 +70,8 @@ import picocli.CommandLine;
       "      continue an interrupted run",
       "  swim-optimize evaluate tadpole params/tadpole.csv --json",
       "  swim-optimize list",
+      "  swim-optimize cma-trace --function ellipsoid --dimension 7 --seed 424242",
+      "      the engine on a test function, in the CSV of the reference traces of Hansen's code",
       "",
       "Exit status: 0 ok, 1 internal error, 2 bad input (nothing written), 130 interrupted.",
       "File formats: docs/formats.md; the optimizer: docs/optimizer.md."})
@@ -119,11 +122,23 @@ public final class SwimOptimize implements Callable<Integer> {
       description = "Adapt the full covariance matrix (default: diagonal for the whole run, as the original).")
   boolean fullCovariance;
 
-  @Option(names = "--strategy", paramLabel = "commons|original",
-      description = "CMA-ES implementation: commons (default, Commons Math 3.6.1) or original (separable, with "
-          + "the constants of Hansen's Java CMA-ES 0.99.40 that the original program used; see "
-          + "docs/optimizer.md).")
+  @Option(names = "--strategy", paramLabel = "hansen|commons", converter = StrategyConverter.class,
+      description = "CMA-ES implementation: hansen (default; also 'original': Hansen's Java CMA-ES 0.99.40 as the "
+          + "original program ran it, bit for bit, every generation on all threads and checkpointed) or commons "
+          + "(Commons Math 3.6.1, the independent cross-check; one evaluation at a time). See docs/optimizer.md.")
   SearchSettings.Strategy strategy;
+
+  /** {@code original} is another name for {@code hansen}. */
+  static final class StrategyConverter implements CommandLine.ITypeConverter<SearchSettings.Strategy> {
+    @Override
+    public SearchSettings.Strategy convert(String value) {
+      try {
+        return SearchSettings.Strategy.parse(value);
+      } catch (IllegalArgumentException e) {
+        throw new CommandLine.TypeConversionException(e.getMessage());
+      }
+    }
+  }
 
   @Option(names = "--seed", paramLabel = "S",
       description = "Run seed; restart k is seeded from it and k (default " + DEFAULT_SEED + ", printed and recorded).")
@@ -136,7 +151,8 @@ public final class SwimOptimize implements Callable<Integer> {
   boolean ipop;
 
   @Option(names = "--threads", paramLabel = "T",
-      description = "Worker threads for restarts and pairs, >= 1 (default: all cores). Does not change results.")
+      description = "Worker threads, >= 1 (default: all cores), shared by the pairs, their restarts and the "
+          + "candidates of each generation. Does not change results.")
   Integer threads;
 
   @Option(names = "--out", paramLabel = "DIR",
@@ -148,8 +164,10 @@ public final class SwimOptimize implements Callable<Integer> {
   boolean quiet;
 
   @Option(names = "--resume", paramLabel = "DIR",
-      description = "Continue the run in DIR with the settings of DIR/run.json: completed restarts are kept, "
-          + "an interrupted one starts again from its seed. Only --threads and --quiet may be given with it.")
+      description = "Continue the run in DIR (after Ctrl-C or a kill) with the settings of DIR/run.json: "
+          + "completed restarts are kept, an interrupted one continues from its last complete generation (Commons "
+          + "Math: from its seed); the result equals the uninterrupted run's. Only --threads and --quiet may be "
+          + "given with it.")
   Path resume;
 
   @Mixin FluidOptions fluid;
@@ -198,10 +216,6 @@ public final class SwimOptimize implements Callable<Integer> {
       s = s.withCovariance(SearchSettings.Covariance.FULL);
     }
     if (strategy != null) {
-      if (strategy == SearchSettings.Strategy.ORIGINAL && fullCovariance) {
-        throw new InputException("--strategy original is separable (diagonal covariance only); "
-            + "--full-covariance needs --strategy commons");
-      }
       s = s.withStrategy(strategy);
     }
     s = s.withSeed(seed == null ? DEFAULT_SEED : seed);

@@ -38,6 +38,20 @@ public final class AtomicFiles {
 
   /** Writes {@code content} to {@code target}, creating missing parent folders. */
   public static void write(Path target, Content content) {
+    write(target, content, true);
+  }
+
+  /**
+   * Like {@link #writeBytes}, but without forcing the content to the disk before the rename: still never torn
+   * for a reader or after the process is killed (the kernel keeps what was written), but a power cut may lose
+   * it. For checkpoints written after every generation, where a flush to the disk would cost more than the
+   * generation.
+   */
+  public static void replaceBytes(Path target, byte[] bytes) {
+    write(target, out -> out.write(bytes), false);
+  }
+
+  private static void write(Path target, Content content, boolean durable) {
     Path absolute = target.toAbsolutePath();
     Path dir = absolute.getParent();
     Path temp = null;
@@ -48,7 +62,9 @@ public final class AtomicFiles {
         OutputStream out = Channels.newOutputStream(channel);
         content.writeTo(out);
         out.flush();
-        channel.force(true);
+        if (durable) {
+          channel.force(true);
+        }
       }
       move(temp, absolute);
       temp = null;

@@ -3,6 +3,7 @@ package org.swim2d.optimize.run;
 import com.opencsv.CSVWriterBuilder;
 import com.opencsv.ICSVWriter;
 import java.io.IOException;
+import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -15,39 +16,56 @@ import org.swim2d.optimize.search.GenerationStats;
 
 /**
  * history.csv: one row per restart and generation ({@link GenerationStats}), doubles with
- * {@link Double#toString} so a resumed run can carry the rows over exactly.
+ * {@link Double#toString} so a resumed run carries the rows over exactly. Nothing in a row depends on timing, so
+ * identical runs write identical files (the wall time is in run.json). A running optimization appends a row
+ * after every generation ({@link RunDirectory#openHistory}); the finished file lists rows by restart, then
+ * generation.
  */
 public final class HistoryCsv {
-  public static final String HEADER = "restart,generation,evaluations,best,median,sigma,elapsed";
+  public static final String HEADER = "restart,generation,evaluations,best,median,sigma";
+  /** The header of run folders written before the rows lost their wall-time column (still read). */
+  static final String OLD_HEADER = HEADER + ",elapsed";
 
   private HistoryCsv() {}
 
   public static void write(Path file, List<GenerationStats> rows) {
     AtomicFiles.writeText(file, out -> {
       out.write(HEADER + "\n");
-      ICSVWriter csv = new CSVWriterBuilder(out).withLineEnd("\n").build();
       for (GenerationStats g : rows) {
-        csv.writeNext(new String[] {
-            Integer.toString(g.restart()), Integer.toString(g.generation()), Long.toString(g.evaluations()),
-            Double.toString(g.best()), Double.toString(g.median()), Double.toString(g.sigma()),
-            Double.toString(g.elapsedSeconds())}, false);
+        out.write(row(g));
       }
-      csv.flush();
     });
   }
 
+  /** One row with its line end. */
+  static String row(GenerationStats g) {
+    StringWriter text = new StringWriter();
+    ICSVWriter csv = new CSVWriterBuilder(text).withLineEnd("\n").build();
+    csv.writeNext(new String[] {
+        Integer.toString(g.restart()), Integer.toString(g.generation()), Long.toString(g.evaluations()),
+        Double.toString(g.best()), Double.toString(g.median()), Double.toString(g.sigma())}, false);
+    return text.toString();
+  }
+
+  /**
+   * The rows of {@code file} (elapsed = NaN). A last line without its line end is the row a killed run was
+   * writing: it is left out.
+   */
   public static List<GenerationStats> read(Path file) {
-    List<String> lines;
+    String text;
     try {
-      lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+      text = Files.readString(file, StandardCharsets.UTF_8);
     } catch (NoSuchFileException e) {
       throw new InputException(file + ": file not found");
     } catch (IOException e) {
       throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
     }
-    if (lines.isEmpty() || !lines.get(0).strip().equals(HEADER)) {
+    List<String> lines = new ArrayList<>(List.of(text.split("\n", -1)));
+    lines.remove(lines.size() - 1); // after the last line end: empty, or a torn row
+    if (lines.isEmpty() || !(lines.get(0).strip().equals(HEADER) || lines.get(0).strip().equals(OLD_HEADER))) {
       throw new InputException(file + ":1: expected the header '" + HEADER + "'");
     }
+    int fields = lines.get(0).strip().equals(HEADER) ? 6 : 7;
     List<GenerationStats> rows = new ArrayList<>();
     for (int n = 2; n <= lines.size(); n++) {
       String line = lines.get(n - 1).strip();
@@ -56,12 +74,11 @@ public final class HistoryCsv {
       }
       String[] f = line.split(",", -1);
       try {
-        if (f.length != 7) {
-          throw new NumberFormatException("expected 7 fields, found " + f.length);
+        if (f.length != fields) {
+          throw new NumberFormatException("expected " + fields + " fields, found " + f.length);
         }
         rows.add(new GenerationStats(Integer.parseInt(f[0]), Integer.parseInt(f[1]), Long.parseLong(f[2]),
-            Double.parseDouble(f[3]), Double.parseDouble(f[4]), Double.parseDouble(f[5]),
-            Double.parseDouble(f[6])));
+            Double.parseDouble(f[3]), Double.parseDouble(f[4]), Double.parseDouble(f[5]), Double.NaN));
       } catch (NumberFormatException e) {
         throw new InputException(file + ":" + n + ": malformed history row (" + e.getMessage() + ")");
       }

@@ -2,6 +2,7 @@ package org.swim2d.optimize.run;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import java.io.IOException;
@@ -18,6 +19,7 @@ import org.swim2d.control.ParameterLayout;
 import org.swim2d.optimize.io.AtomicFiles;
 import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.search.GenerationStats;
+import org.swim2d.optimize.search.RestartState;
 import org.swim2d.optimize.search.RestartResult;
 
 /**
@@ -26,25 +28,39 @@ import org.swim2d.optimize.search.RestartResult;
  * <ul>
  *   <li>{@code params.csv}: the best vector ({@link ParameterFile}); nothing in it varies between identical
  *       runs;
- *   <li>{@code history.csv}: one row per restart and generation ({@link HistoryCsv});
- *   <li>{@code run.json}: {@link RunInfo}, including every restart's result so {@code --resume} can skip the
- *       completed ones;
+ *   <li>{@code history.csv}: one row per restart and generation ({@link HistoryCsv}), appended as the run goes;
+ *   <li>{@code run.json}: {@link RunInfo}: written when the run starts (status running), after each completed
+ *       restart, and at the end; it holds every restart's result so {@code --resume} can skip the completed
+ *       ones;
+ *   <li>{@code state/restart-K.json}: while restart K of the default engine runs, its whole state after its
+ *       last complete generation ({@link RestartState}), from which {@code --resume} continues; removed when
+ *       the restart completes;
  *   <li>{@code convergence.png}: {@link ConvergencePlot}.
  * </ul>
  *
- * Every file is written atomically, so the folder can be rewritten as a checkpoint after each restart and a
- * run killed at any moment leaves complete files behind.
+ * Every file is replaced atomically (written beside, then renamed), so a run killed at any moment leaves
+ * complete files behind: the run folder is always a checkpoint.
  */
 public final class RunDirectory {
   public static final String PARAMS = "params.csv";
   public static final String HISTORY = "history.csv";
   public static final String RUN_JSON = "run.json";
   public static final String PLOT = "convergence.png";
+  public static final String STATE = "state";
+  /** The format of the state files. */
+  public static final String STATE_FORMAT = "swim2d-checkpoint/1";
+
+  /** A state file: its format and the restart's state. */
+  record Checkpoint(String format, RestartState restart) {}
 
   private static final DateTimeFormatter STAMP = DateTimeFormatter.ofPattern("uuuuMMdd-HHmmss");
   private static final ObjectMapper JSON = new ObjectMapper()
       .enable(SerializationFeature.INDENT_OUTPUT)
       .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES); // later versions may add fields
+  /** Checkpoints are read back by this version only: every field must be there and known. */
+  private static final ObjectMapper STATE_JSON = new ObjectMapper()
+      .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
+      .enable(DeserializationFeature.FAIL_ON_MISSING_CREATOR_PROPERTIES);
 
   private final Path folder;
 
@@ -96,6 +112,76 @@ public final class RunDirectory {
     HistoryCsv.write(file(HISTORY), rows);
   }
 
+  /** history.csv holding {@code rows} (by restart, then generation), open for appending the next ones. */
+  public HistoryLog openHistory(List<GenerationStats> rows) {
+    writeHistory(rows);
+    return new HistoryLog(file(HISTORY));
+  }
+
+  /** state/restart-K.json: the checkpoint of a restart after a complete generation. */
+  public void writeState(RestartState state) {
+    try {
+      AtomicFiles.replaceBytes(stateFile(state.restart()),
+          STATE_JSON.writeValueAsBytes(new Checkpoint(STATE_FORMAT, state)));
+    } catch (JsonProcessingException e) {
+      throw new UncheckedIOException(e);
+    }
+  }
+
+  /** Removes the checkpoint of a completed restart (and the state folder once it is empty). */
+  public void deleteState(int restart) {
+    try {
+      Files.deleteIfExists(stateFile(restart));
+      Path dir = file(STATE);
+      if (Files.isDirectory(dir)) {
+        try (var left = Files.list(dir)) {
+          if (left.findAny().isEmpty()) {
+            Files.delete(dir);
+          }
+        }
+      }
+    } catch (IOException e) {
+      throw new UncheckedIOException(folder + ": cannot remove the checkpoint of restart " + restart, e);
+    }
+  }
+
+  /**
+   * The checkpoints of an earlier run, by restart; an {@link InputException} naming the file if one is damaged
+   * or belongs to something else. Temporary files of an interrupted write are ignored.
+   */
+  public static List<RestartState> readStates(Path folder) {
+    Path dir = folder.resolve(STATE);
+    if (!Files.isDirectory(dir)) {
+      return List.of();
+    }
+    List<Path> files;
+    try (var list = Files.list(dir)) {
+      files = list.filter(p -> p.getFileName().toString().matches("restart-\\d+\\.json")).sorted().toList();
+    } catch (IOException e) {
+      throw new InputException(dir + ": cannot list (" + e.getMessage() + ")");
+    }
+    List<RestartState> states = new java.util.ArrayList<>();
+    for (Path f : files) {
+      try {
+        Checkpoint c = STATE_JSON.readValue(Files.readAllBytes(f), Checkpoint.class);
+        if (c == null || !STATE_FORMAT.equals(c.format()) || c.restart() == null) {
+          throw new InputException(f + ": not a swim2d checkpoint (format " + STATE_FORMAT + ")");
+        }
+        if (!f.getFileName().toString().equals("restart-" + c.restart().restart() + ".json")) {
+          throw new InputException(f + ": holds restart " + c.restart().restart());
+        }
+        states.add(c.restart());
+      } catch (IOException | IllegalArgumentException e) {
+        throw new InputException(f + ": damaged checkpoint (" + firstLine(e.getMessage()) + ")");
+      }
+    }
+    return states;
+  }
+
+  private Path stateFile(int restart) {
+    return file(STATE).resolve("restart-" + restart + ".json");
+  }
+
   public void writeRunInfo(RunInfo info) {
     try {
       AtomicFiles.writeBytes(file(RUN_JSON), JSON.writeValueAsBytes(info));
@@ -108,15 +194,23 @@ public final class RunDirectory {
     AtomicFiles.writeBytes(file(PLOT), ConvergencePlot.png(rows, title));
   }
 
-  /** run.json of an earlier run; an {@link InputException} if it is missing or not a run record. */
+  /**
+   * run.json of an earlier run (this format or {@value RunInfo#FORMAT_1}); an {@link InputException} if it is
+   * missing, not a run record, or a run of the separable "original" strategy that this version replaced.
+   */
   public static RunInfo readRunInfo(Path folder) {
     Path file = folder.resolve(RUN_JSON);
     try {
-      RunInfo info = JSON.readValue(Files.readAllBytes(file), RunInfo.class);
-      if (info == null || !RunInfo.FORMAT.equals(info.format())) {
+      JsonNode tree = JSON.readTree(Files.readAllBytes(file));
+      String format = tree == null ? null : tree.path("format").asText(null);
+      if (!RunInfo.FORMAT.equals(format) && !RunInfo.FORMAT_1.equals(format)) {
         throw new InputException(file + ": not a swim2d run record (format " + RunInfo.FORMAT + ")");
       }
-      return info;
+      if (RunInfo.FORMAT_1.equals(format) && "ORIGINAL".equals(tree.path("settings").path("strategy").asText())) {
+        throw new InputException(file + ": a run of the earlier separable 'original' strategy (a MersenneTwister "
+            + "CMA-ES that the Hansen engine replaced); it cannot be continued: start a new run");
+      }
+      return JSON.treeToValue(tree, RunInfo.class);
     } catch (NoSuchFileException e) {
       throw new InputException(file + ": file not found (is " + folder + " a run folder?)");
     } catch (IOException | IllegalArgumentException e) {

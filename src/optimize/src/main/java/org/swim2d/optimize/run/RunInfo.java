@@ -21,7 +21,9 @@ import org.swim2d.optimize.search.SearchSettings;
 public record RunInfo(
     String format, RunSubject subject, SearchSettings settings, RunOutcome outcome, RunTimes times,
     Map<String, String> versions) {
-  public static final String FORMAT = "swim2d-run/1";
+  public static final String FORMAT = "swim2d-run/2";
+  /** Run folders before checkpoints: still read (a Commons run resumes by restarts). */
+  public static final String FORMAT_1 = "swim2d-run/1";
 
   public RunInfo {
     Objects.requireNonNull(subject, "subject");
@@ -34,6 +36,10 @@ public record RunInfo(
   /** A run's record with this build's versions. */
   public static RunInfo of(RunSubject subject, SearchSettings settings, SearchResult result,
       Map<String, Double> bestTerms, RunTimes times) {
-    return new RunInfo(FORMAT, subject, settings, RunOutcome.of(result, bestTerms), times, Versions.all());
+    return of(subject, settings, RunOutcome.of(result, bestTerms), times);
+  }
+
+  public static RunInfo of(RunSubject subject, SearchSettings settings, RunOutcome outcome, RunTimes times) {
+    return new RunInfo(FORMAT, subject, settings, outcome, times, Versions.all());
   }
 }

@@ -15,22 +15,44 @@ import org.swim2d.optimize.search.SearchResult;
  * @param bestTerms the winner's cost split into terms (speed, displacement, energy, orientation), as given
  * @param evaluations objective calls over all restarts
  * @param penalisedEvaluations calls whose cost was NaN or infinite and became the penalty
- * @param interrupted whether the run was cancelled before every restart completed
- * @param restarts every restart's result; those with {@code stop != INTERRUPTED} are kept by {@code --resume}
+ * @param interrupted whether the run has not completed (it is running, or was stopped before every restart
+ *     completed)
+ * @param restarts every restart's result so far; those with {@code stop != INTERRUPTED} are kept by
+ *     {@code --resume}, the others are how far a restart got (continued from its checkpoint)
+ * @param status {@link #RUNNING} (written while it runs; still there if the process was killed),
+ *     {@link #INTERRUPTED} (stopped, e.g. by Ctrl-C) or {@link #COMPLETED}
  */
 public record RunOutcome(
     Double bestCost, Integer bestRestart, Map<String, Double> bestTerms, long evaluations,
-    long penalisedEvaluations, boolean interrupted, List<RestartResult> restarts) {
+    long penalisedEvaluations, boolean interrupted, List<RestartResult> restarts, String status) {
+  public static final String RUNNING = "running";
+  public static final String INTERRUPTED = "interrupted";
+  public static final String COMPLETED = "completed";
+
   public RunOutcome {
     bestTerms = Collections.unmodifiableMap(new LinkedHashMap<>(bestTerms == null ? Map.of() : bestTerms));
     restarts = List.copyOf(restarts);
+    if (status == null) { // run.json before format 2
+      status = interrupted ? INTERRUPTED : COMPLETED;
+    }
+    if (!List.of(RUNNING, INTERRUPTED, COMPLETED).contains(status)) {
+      throw new IllegalArgumentException("unknown status '" + status + "'");
+    }
+    if (interrupted == status.equals(COMPLETED)) {
+      throw new IllegalArgumentException("status " + status + " with interrupted " + interrupted);
+    }
   }
 
+  /** A finished search ({@link #COMPLETED} or {@link #INTERRUPTED}, as the result says). */
   public static RunOutcome of(SearchResult result, Map<String, Double> bestTerms) {
+    return of(result, bestTerms, result.interrupted() ? INTERRUPTED : COMPLETED);
+  }
+
+  public static RunOutcome of(SearchResult result, Map<String, Double> bestTerms, String status) {
     var best = result.best();
     return new RunOutcome(best.map(RestartResult::bestCost).orElse(null),
         best.map(RestartResult::restart).orElse(null), bestTerms, result.evaluations(), result.penalised(),
-        result.interrupted(), result.restarts());
+        !COMPLETED.equals(status), result.restarts(), status);
   }
 
   /** The restarts that ran to their end. */

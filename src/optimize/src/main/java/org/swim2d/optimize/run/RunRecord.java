@@ -54,35 +54,12 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
   public Map<String, String> metadata(double cost) {
     Map<String, String> m = ParameterFile.metadata(character.id(), experiment.name(), cost);
     m.put("seed", Long.toString(search.seed()));
-    if (search.strategy() != SearchSettings.Strategy.COMMONS) { // absent for the default: files stay as before
+    if (search.strategy() != SearchSettings.Strategy.HANSEN) { // absent for the default
       m.put("strategy", search.strategy().name().toLowerCase(Locale.ROOT));
     }
     m.put("legacy", Legacy.format(episode.legacy()));
     m.put("fluid", describe(episode));
     return m;
-  }
-
-  /**
-   * Writes (or rewrites, as a checkpoint) the run folder: params.csv of the best vector, history.csv, run.json
-   * with the best vector's replayed cost terms, and convergence.png when {@code plotTitle} is not null. Returns
-   * the best vector's evaluation, or null if nothing was evaluated.
-   */
-  public EpisodeResult write(RunDirectory dir, Evaluator evaluator, SearchResult result,
-      List<GenerationStats> rows, RunTimes times, String plotTitle) {
-    EpisodeResult best = null;
-    Map<String, Double> terms = Map.of();
-    if (result.best().isPresent()) {
-      double[] x = result.bestVector();
-      best = evaluator.evaluate(x);
-      terms = termsOf(best);
-      dir.writeParams(character.layout(), x, metadata(result.bestCost()));
-    }
-    dir.writeHistory(rows);
-    dir.writeRunInfo(RunInfo.of(subject(), search, result, terms, times));
-    if (plotTitle != null) {
-      dir.writePlot(rows, plotTitle);
-    }
-    return best;
   }
 
   /** The weighted cost terms of eq. 9 by name, as run.json records them. */

@@ -1,35 +1,34 @@
 package org.swim2d.optimize.search;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.HashSet;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
-import java.util.concurrent.ThreadFactory;
 import java.util.concurrent.atomic.AtomicBoolean;
-import java.util.concurrent.atomic.AtomicInteger;
 import org.apache.commons.math3.random.MersenneTwister;
 
 /**
- * CMA-ES on Commons Math 3.6.1's {@code CMAESOptimizer}, run as K independent seeded restarts on a pool of
- * worker threads (Commons evaluates one candidate at a time, so restarts are the unit of parallelism).
+ * CMA-ES as K independent seeded restarts: Hansen's CMA-ES 0.99.40 ({@link HansenCma}, the default), whose
+ * generations are evaluated in parallel on an {@link EvaluationPool}, or Commons Math 3.6.1's
+ * {@code CMAESOptimizer}, one evaluation at a time per restart. Restarts run at once on the same pool.
  *
- * <p>Each restart returns the best vector it ever sampled (the initial guess counts, since Commons evaluates
- * it); the search's winner is the lowest cost, ties going to the lower restart index. Restarts share nothing
- * but the objective, so the result is bit-identical for any thread count.
+ * <p>Each restart returns the best vector it ever evaluated; the search's winner is the lowest cost, ties going
+ * to the lower restart index. Restarts share nothing but the objective, and costs are put back by candidate
+ * index, so the result is bit-identical for any thread count.
  *
  * {@snippet :
  * CmaesSearch search = new CmaesSearch(SearchSettings.original(300, 1e-10).withSeed(7), layout.size());
- * SearchResult result = search.run(x -> episodeCost(x), listener, cancellation, List.of());
+ * SearchResult result = search.run(x -> episodeCost(x), listener, cancellation, ResumePoint.NONE);
  * double[] best = result.bestVector();
  * }
  *
- * @implNote This class is immutable and thread-safe; each {@code run} owns its threads and optimizers.
+ * @implNote This class is immutable and thread-safe; each {@code run} without a pool owns its threads.
  */
 public final class CmaesSearch {
   /** Cost that replaces a NaN or infinite one: finite, so CMA-ES can rank it, and worse than any real cost. */
@@ -62,8 +61,9 @@ public final class CmaesSearch {
   }
 
   /**
-   * Seed of restart k: the run seed itself for k = 0, else the first long of a MersenneTwister seeded with
-   * (seed, k), so restarts are decorrelated and each can be rerun alone.
+   * Seed of restart k: the run seed itself for k = 0 (so {@code --seed 1} samples what the original sampled with
+   * randomSeed 1), else the first long of a MersenneTwister seeded with (seed, k), so restarts are
+   * decorrelated and each can be rerun alone.
    */
   public static long restartSeed(long seed, int restart) {
     if (restart == 0) {
@@ -72,72 +72,114 @@ public final class CmaesSearch {
     return new MersenneTwister(new int[] {(int) (seed >>> 32), (int) seed, restart}).nextLong();
   }
 
-  /** Runs every restart to its end, silently. */
+  /** Runs every restart to its end, silently, on its own pool. */
   public SearchResult run(Objective objective) {
-    return run(objective, SearchListener.NONE, new Cancellation(), List.of());
+    return run(objective, SearchListener.NONE, new Cancellation(), ResumePoint.NONE);
+  }
+
+  /** {@link #run(Objective, SearchListener, Cancellation, ResumePoint, EvaluationPool)} on its own pool. */
+  public SearchResult run(Objective objective, SearchListener listener, Cancellation cancellation,
+      ResumePoint resume) {
+    try (EvaluationPool pool = new EvaluationPool(settings.threads())) {
+      return run(objective, listener, cancellation, resume, pool);
+    }
   }
 
   /**
-   * Runs the restarts not in {@code completed} and returns them together with {@code completed}.
+   * Runs the restarts not completed in {@code resume} and returns them together with the completed ones.
    *
    * @param listener sees each restart's progress live (calls serialized)
-   * @param cancellation when cancelled, running restarts stop before their next evaluation, restarts not yet
-   *     started are skipped, and the result keeps the best so far with {@code interrupted() == true}
-   * @param completed restarts finished by an earlier run with the same settings (resume); they must match
-   *     these settings' seeds and populations
+   * @param cancellation when cancelled, running restarts stop before their next generation (COMMONS: evaluation),
+   *     restarts not yet started are skipped, and the result keeps the best so far with
+   *     {@code interrupted() == true}
+   * @param resume restarts finished by an earlier run with the same settings, and checkpoints of those that
+   *     were not; they must match these settings' seeds and populations
+   * @param pool the threads every evaluation runs on (shared with other searches of the same optimization)
    * @throws RuntimeException the first (by restart index) exception thrown by the objective or the listener;
    *     the other restarts are stopped first
    */
-  public SearchResult run(
-      Objective objective, SearchListener listener, Cancellation cancellation, List<RestartResult> completed) {
+  public SearchResult run(Objective objective, SearchListener listener, Cancellation cancellation,
+      ResumePoint resume, EvaluationPool pool) {
     Objects.requireNonNull(objective, "objective");
     Objects.requireNonNull(cancellation, "cancellation");
+    Objects.requireNonNull(pool, "pool");
     SearchListener serial = serialized(Objects.requireNonNull(listener, "listener"));
-    List<Integer> todo = remaining(completed);
+    List<Integer> todo = remaining(resume.completed());
+    Map<Integer, RestartState> states = checkpoints(resume.interrupted(), todo);
     AtomicBoolean abort = new AtomicBoolean();
     long startNanos = System.nanoTime();
 
-    List<RestartResult> results = new ArrayList<>(completed);
+    List<RestartResult> results = new ArrayList<>(resume.completed());
     RuntimeException failure = null;
     boolean callerInterrupted = false;
-    if (!todo.isEmpty()) {
-      ExecutorService pool = Executors.newFixedThreadPool(Math.min(settings.threads(), todo.size()), workers());
-      try {
-        List<Future<Optional<RestartResult>>> futures = new ArrayList<>();
-        for (int k : todo) {
-          RestartRun restart = new RestartRun(k, restartSeed(settings.seed(), k), population(k), settings,
-              dimension, objective, serial, () -> cancellation.isCancelled() || abort.get(), startNanos);
-          futures.add(pool.submit(restart::run));
-        }
-        for (Future<Optional<RestartResult>> future : futures) {
-          while (true) {
-            try {
-              future.get().ifPresent(results::add);
-              break;
-            } catch (InterruptedException e) {
-              callerInterrupted = true; // treat like a cancel, but still wait so threads never outlive run()
-              abort.set(true);
-            } catch (ExecutionException e) {
-              abort.set(true);
-              if (failure == null) {
-                failure = asRuntime(e.getCause());
-              }
-              break;
-            }
+    List<Future<Optional<RestartResult>>> futures = new ArrayList<>();
+    for (int k : todo) {
+      RestartRun restart = new RestartRun(k, restartSeed(settings.seed(), k), population(k), settings,
+          dimension, objective, serial, () -> cancellation.isCancelled() || abort.get(), startNanos, pool,
+          states.get(k));
+      futures.add(pool.submit(restart::run));
+    }
+    for (Future<Optional<RestartResult>> future : futures) {
+      while (true) {
+        try {
+          future.get().ifPresent(results::add);
+          break;
+        } catch (InterruptedException e) {
+          callerInterrupted = true; // treat like a cancel, but still wait so restarts never outlive run()
+          abort.set(true);
+        } catch (ExecutionException e) {
+          abort.set(true);
+          if (failure == null) {
+            failure = asRuntime(e.getCause());
           }
-        }
-      } finally {
-        pool.shutdownNow();
-        if (callerInterrupted) {
-          Thread.currentThread().interrupt();
+          break;
         }
       }
+    }
+    if (callerInterrupted) {
+      Thread.currentThread().interrupt();
     }
     if (failure != null) {
       throw failure;
     }
     boolean interrupted = results.stream().filter(RestartResult::completed).count() < settings.restarts();
     return SearchResult.of(results, interrupted);
+  }
+
+  /**
+   * Checks that {@code resume} belongs to this search (seeds, populations, dimension, covariance mode, restart
+   * indices), so a resumed run can be refused before anything is written.
+   *
+   * @throws IllegalArgumentException naming the first restart or checkpoint that does not fit
+   */
+  public void check(ResumePoint resume) {
+    checkpoints(resume.interrupted(), remaining(resume.completed()));
+  }
+
+  /** {@code run} with completed restarts only (a Commons run, or a run folder without checkpoints). */
+  public SearchResult run(
+      Objective objective, SearchListener listener, Cancellation cancellation, List<RestartResult> completed) {
+    return run(objective, listener, cancellation, new ResumePoint(completed, List.of()));
+  }
+
+  /** The checkpoints by restart, after checking that they belong to this search and are not completed. */
+  private Map<Integer, RestartState> checkpoints(List<RestartState> interrupted, List<Integer> todo) {
+    Map<Integer, RestartState> byRestart = new HashMap<>();
+    for (RestartState s : interrupted) {
+      int k = s.restart();
+      String what = "checkpoint of restart " + k;
+      require(settings.strategy() == SearchSettings.Strategy.HANSEN, what + ": only the default engine has them");
+      require(todo.contains(k), what + ": that restart completed or is beyond the " + settings.restarts() + " asked");
+      require(byRestart.put(k, s) == null, what + " appears twice");
+      require(s.seed() == restartSeed(settings.seed(), k), what + " was written with another seed");
+      require(s.population() == population(k), what + " has population " + s.population() + ", these settings give "
+          + population(k));
+      require(s.engine().dimension() == dimension, what + " has " + s.engine().dimension() + " values, expected "
+          + dimension);
+      require(s.engine().diagonal() == (settings.covariance() == SearchSettings.Covariance.DIAGONAL),
+          what + " has another covariance mode");
+    }
+    return byRestart;
   }
 
   /** Indices still to run, after checking that the completed ones belong to this search. */
@@ -179,15 +221,6 @@ public final class CmaesSearch {
     return new IllegalStateException(t);
   }
 
-  private static ThreadFactory workers() {
-    AtomicInteger count = new AtomicInteger();
-    return r -> {
-      Thread t = new Thread(r, "cmaes-restart-" + count.getAndIncrement());
-      t.setDaemon(true); // a stuck objective must not keep the JVM alive after main returns
-      return t;
-    };
-  }
-
   /** Restarts run in parallel; listeners are simpler if they never see two calls at once. */
   private static SearchListener serialized(SearchListener target) {
     return new SearchListener() {
@@ -199,6 +232,11 @@ public final class CmaesSearch {
       @Override
       public synchronized void onImprovement(int restart, double cost, double[] x) {
         target.onImprovement(restart, cost, x);
+      }
+
+      @Override
+      public synchronized void onCheckpoint(RestartState state) {
+        target.onCheckpoint(state);
       }
 
       @Override

@@ -10,21 +10,24 @@ import java.util.Objects;
  * stores for resume.
  *
  * @param restart restart index k, from 0
- * @param seed seed of this restart's MersenneTwister
+ * @param seed seed of this restart's generator (java.util.Random for HANSEN, a MersenneTwister for COMMONS)
  * @param population offspring per generation λ
  * @param bestCost best cost ever evaluated (non-finite costs count as {@link CmaesSearch#NON_FINITE_PENALTY})
  * @param bestX the vector that gave {@code bestCost}; the first one evaluated if several tie
- * @param evaluations objective calls, the initial guess (ORIGINAL strategy: the final mean) included
+ * @param evaluations objective calls, the final mean (HANSEN) or the initial guess (COMMONS) included
  * @param generations complete generations (the initial guess is not one)
  * @param penalised evaluations whose cost was NaN or infinite
  * @param stop why the restart ended
+ * @param stopConditions the default engine's stop conditions as Hansen's CMA-ES words them, with iteration and
+ *     evaluation count (empty for Commons Math and for an interrupted restart)
  */
 public record RestartResult(
     int restart, long seed, int population, double bestCost, List<Double> bestX, long evaluations,
-    int generations, long penalised, StopReason stop) {
+    int generations, long penalised, StopReason stop, List<String> stopConditions) {
 
   public RestartResult {
     bestX = List.copyOf(Objects.requireNonNull(bestX, "bestX"));
+    stopConditions = stopConditions == null ? List.of() : List.copyOf(stopConditions); // absent before format 2
     Objects.requireNonNull(stop, "stop");
     if (restart < 0 || population < 2 || evaluations < 1 || generations < 0 || penalised < 0) {
       throw new IllegalArgumentException("inconsistent restart result " + restart);
@@ -35,9 +38,9 @@ public record RestartResult(
   }
 
   static RestartResult of(int restart, long seed, int population, double bestCost, double[] bestX,
-      long evaluations, int generations, long penalised, StopReason stop) {
+      long evaluations, int generations, long penalised, StopReason stop, List<String> stopConditions) {
     return new RestartResult(restart, seed, population, bestCost, Arrays.stream(bestX).boxed().toList(),
-        evaluations, generations, penalised, stop);
+        evaluations, generations, penalised, stop, stopConditions);
   }
 
   /** The best vector as an array (a fresh copy). */

@@ -14,14 +14,17 @@ import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.CMAESOptimizer;
 import org.apache.commons.math3.random.MersenneTwister;
 
 /**
- * One restart: a fresh {@code CMAESOptimizer} (strategy COMMONS) or {@link SeparableCma} (ORIGINAL), whose
- * evaluations go through one tracker that keeps the best-ever vector, turns non-finite costs into the penalty,
- * reports generations to the listener, and stops the run (by throwing) on a cancel; the stop cost ends it after
- * the generation that reached it.
+ * One restart: {@link HansenCma} (strategy HANSEN, the default) or Commons Math's {@code CMAESOptimizer}
+ * (COMMONS). Evaluations go through one tracker that turns non-finite costs into the penalty, counts them, keeps
+ * the best-ever vector and reports generations to the listener; a cancel stops the restart before its next
+ * generation (HANSEN) or evaluation (COMMONS).
  *
- * <p>Commons Math's own {@code stopFitness} is left at 0 (off): it tests "best of this generation &lt;
- * stopFitness", which misfires with negative costs (MATH-1466). The original's rule, best-ever &lt;= stop cost
- * checked after each generation, is applied here at the generation boundary instead.
+ * <p>HANSEN is an ask/tell loop: each generation's λ candidates are evaluated in parallel on the
+ * {@link EvaluationPool}, and after each generation the listener gets the whole engine state
+ * ({@link SearchListener#onCheckpoint}), from which a killed run continues bit for bit. COMMONS calls the
+ * objective itself, one candidate at a time, so it runs on the restart's thread and cannot be checkpointed; its
+ * own {@code stopFitness} is left at 0 (off): it tests "best of this generation &lt; stopFitness", which misfires
+ * with negative costs (MATH-1466), so the stop cost is applied at the generation boundary instead.
  */
 final class RestartRun {
   private final int restart;
@@ -33,9 +36,12 @@ final class RestartRun {
   private final SearchListener listener;
   private final BooleanSupplier stopRequested;
   private final long startNanos;
+  private final EvaluationPool pool;
+  private final RestartState resumeFrom;
 
   RestartRun(int restart, long seed, int lambda, SearchSettings settings, int dimension, Objective objective,
-      SearchListener listener, BooleanSupplier stopRequested, long startNanos) {
+      SearchListener listener, BooleanSupplier stopRequested, long startNanos, EvaluationPool pool,
+      RestartState resumeFrom) {
     this.restart = restart;
     this.seed = seed;
     this.lambda = lambda;
@@ -45,6 +51,8 @@ final class RestartRun {
     this.listener = listener;
     this.stopRequested = stopRequested;
     this.startNanos = startNanos;
+    this.pool = pool;
+    this.resumeFrom = resumeFrom;
   }
 
   /** The restart's result, or empty if it was cancelled before its first evaluation finished. */
@@ -54,8 +62,14 @@ final class RestartRun {
     }
     Tracker tracker = new Tracker();
     StopReason stop;
+    List<String> messages = List.of();
     try {
-      stop = settings.strategy() == SearchSettings.Strategy.ORIGINAL ? runOriginal(tracker) : runCommons(tracker);
+      if (settings.strategy() == SearchSettings.Strategy.HANSEN) {
+        messages = runHansen(tracker);
+        stop = reason(messages);
+      } else {
+        stop = runCommons(tracker);
+      }
     } catch (StopCostReached e) {
       stop = StopReason.STOP_COST;
     } catch (Cancelled e) {
@@ -65,9 +79,57 @@ final class RestartRun {
       return Optional.empty();
     }
     RestartResult result = RestartResult.of(restart, seed, lambda, tracker.best, tracker.bestX,
-        tracker.evaluations, tracker.generations, tracker.penalised, stop);
+        tracker.evaluations, tracker.generations, tracker.penalised, stop, messages);
     listener.onRestartDone(result);
     return Optional.of(result);
+  }
+
+  /** How a restart's first stop message maps to a reason: Fitness is the stop cost, MaxIter the cap. */
+  static StopReason reason(List<String> messages) {
+    String first = messages.get(0);
+    return first.startsWith("Fitness:") ? StopReason.STOP_COST
+        : first.startsWith("MaxIter:") ? StopReason.ITERATIONS : StopReason.CONVERGED;
+  }
+
+  /**
+   * The original's loop around Hansen's CMA-ES (docs/original.md, "CMA-ES as it ran"): stop tests, sample,
+   * evaluate, update, until the generation cap, the stop cost or one of 0.99.40's own tests; then the final mean
+   * is evaluated once and competes for best-ever. The initial mean is not evaluated, so generation g covers
+   * evaluations (g-1)·λ + 1 .. g·λ.
+   *
+   * @return the stop conditions that ended it, as the library words them
+   */
+  private List<String> runHansen(Tracker tracker) {
+    CmaParameters parameters = CmaParameters.of(dimension, lambda, settings.iterations());
+    CmaOptions options = CmaOptions.original(settings.iterations(), settings.stopCost());
+    boolean diagonal = settings.covariance() == SearchSettings.Covariance.DIAGONAL;
+    HansenCma cma;
+    if (resumeFrom == null) {
+      cma = new HansenCma(parameters, options, settings.initialGuess(dimension), settings.sigma(), diagonal,
+          new JavaRandom(seed));
+    } else {
+      cma = HansenCma.restore(parameters, options, resumeFrom.engine());
+      tracker.resume(cma, resumeFrom.penalised());
+    }
+    List<String> stop;
+    while ((stop = cma.stopConditions()).isEmpty()) {
+      if (stopRequested.getAsBoolean()) {
+        throw new Cancelled();
+      }
+      double[][] population = cma.samplePopulation();
+      double sampledWith = cma.sigma();
+      double[] costs = tracker.evaluateAll(population);
+      cma.updateDistribution(costs);
+      tracker.generations++;
+      tracker.endGeneration(median(costs), sampledWith);
+      listener.onCheckpoint(new RestartState(restart, seed, lambda, cma.state(), tracker.penalised));
+    }
+    if (stopRequested.getAsBoolean()) {
+      throw new Cancelled();
+    }
+    double meanCost = tracker.evaluate(cma.mean());
+    cma.setFitnessOfMean(meanCost);
+    return stop;
   }
 
   /** Commons Math's loop, which calls the objective; generations are cut from the evaluation count. */
@@ -90,39 +152,8 @@ final class RestartRun {
   }
 
   /**
-   * The original's loop around {@link SeparableCma} (facts section 8): sample, evaluate, update, until the
-   * generation cap, the stop cost or one of 0.99.40's own tests; then the final mean is evaluated once and
-   * competes for best-ever. The initial guess is not evaluated, so generation g covers evaluations
-   * (g-1)·λ + 1 .. g·λ, and the last one also the mean.
-   */
-  private StopReason runOriginal(Tracker tracker) {
-    SeparableCma cma = new SeparableCma(SeparableCmaParameters.of(dimension, lambda, settings.iterations()),
-        settings.initialGuess(dimension), settings.sigma(), new MersenneTwister(seed));
-    while (true) {
-      double[][] population = cma.sample();
-      double sampledWith = cma.sigma();
-      double[] costs = new double[lambda];
-      for (int k = 0; k < lambda; k++) {
-        costs[k] = tracker.evaluate(population[k]);
-      }
-      cma.update(costs);
-      tracker.generations++;
-      StopReason stop = tracker.generations >= settings.iterations() ? StopReason.ITERATIONS
-          : settings.reachesStopCost(tracker.best) ? StopReason.STOP_COST
-          : cma.converged().isPresent() ? StopReason.CONVERGED : null;
-      if (stop != null) {
-        tracker.evaluate(cma.mean());
-      }
-      tracker.endGeneration(median(costs), sampledWith);
-      if (stop != null) {
-        return stop;
-      }
-    }
-  }
-
-  /**
-   * What both loops share: one evaluation (cancel check, penalty for a non-finite cost, counting, best-ever
-   * vector) and the per-generation report. Used from this restart's thread only.
+   * What both loops share: evaluations (cancel check, penalty for a non-finite cost, counting, best-ever vector,
+   * improvements reported in evaluation order) and the per-generation report. Used from this restart's thread.
    */
   private final class Tracker {
     private long evaluations;
@@ -131,11 +162,38 @@ final class RestartRun {
     private double best = Double.POSITIVE_INFINITY;
     private double[] bestX;
 
+    /** Continues where a checkpoint left off. */
+    void resume(HansenCma cma, long penalisedSoFar) {
+      evaluations = cma.evaluations();
+      generations = (int) cma.iteration();
+      penalised = penalisedSoFar;
+      if (cma.bestX() != null) {
+        best = cma.bestCost();
+        bestX = cma.bestX();
+      }
+    }
+
     double evaluate(double[] x) {
       if (stopRequested.getAsBoolean()) {
         throw new Cancelled();
       }
-      double raw = objective.cost(x.clone());
+      return count(x, objective.cost(x.clone()));
+    }
+
+    /** A generation on the pool; throws {@link Cancelled} (and counts nothing) if a cancel cut it short. */
+    double[] evaluateAll(double[][] xs) {
+      double[] raw = pool.evaluate(objective, xs, stopRequested);
+      if (raw == null) {
+        throw new Cancelled();
+      }
+      double[] costs = new double[raw.length];
+      for (int k = 0; k < raw.length; k++) {
+        costs[k] = count(xs[k], raw[k]);
+      }
+      return costs;
+    }
+
+    private double count(double[] x, double raw) {
       double cost = raw;
       if (!Double.isFinite(raw)) {
         cost = CmaesSearch.NON_FINITE_PENALTY;

@@ -17,6 +17,12 @@ public interface SearchListener {
   /** When a restart's best-ever cost strictly improves; {@code x} is a copy the listener may keep. */
   default void onImprovement(int restart, double cost, double[] x) {}
 
+  /**
+   * After each complete generation of the default engine (just after {@link #onGeneration}): the restart's
+   * whole state, from which {@code --resume} continues as if the run had never stopped.
+   */
+  default void onCheckpoint(RestartState state) {}
+
   /** When a restart ends, interrupted or not (a restart cancelled before its first evaluation is not reported). */
   default void onRestartDone(RestartResult result) {}
 
@@ -32,6 +38,11 @@ public interface SearchListener {
       @Override
       public void onImprovement(int restart, double cost, double[] x) {
         list.forEach(l -> l.onImprovement(restart, cost, x.clone()));
+      }
+
+      @Override
+      public void onCheckpoint(RestartState state) {
+        list.forEach(l -> l.onCheckpoint(state));
       }
 
       @Override

@@ -8,11 +8,12 @@ import java.util.Objects;
  * Everything that decides the outcome of a {@link CmaesSearch}: the same settings and objective give the same
  * result bit for bit, whatever {@code threads} is.
  *
- * <p>{@link #original(int, double)} gives the original program's choices (facts section 8): start 0.05 in
- * every coordinate, sigma 0.2, population 4 + floor(3 ln n), diagonal covariance for the whole run.
+ * <p>{@link #original(int, double)} gives the original program's choices (docs/original.md, "CMA-ES as it
+ * ran"): Hansen's CMA-ES, start 0.05 in every coordinate, sigma 0.2, population 4 + floor(3 ln n), diagonal
+ * covariance for the whole run.
  *
- * @param iterations generation cap of each restart (Commons Math's {@code maxIterations}; it also enters the
- *     step-size damping as a short-run correction, so it changes the search, not only where it stops)
+ * @param iterations generation cap of each restart (it also enters the step-size damping as a short-run
+ *     correction, in both engines, so it changes the search, not only where it stops)
  * @param population offspring per generation of restart 0; 0 means {@code 4 + floor(3 ln n)}
  * @param sigma initial step size, the same in every coordinate
  * @param initialValue start value of every coordinate, used when {@code initialVector} is empty
@@ -20,13 +21,13 @@ import java.util.Objects;
  * @param seed run seed; restart k is seeded from it and k (see {@link CmaesSearch#restartSeed})
  * @param restarts number of independent restarts K
  * @param ipop double the population at each restart (restart k uses {@code population * 2^k})
- * @param threads worker threads that run restarts; does not change the result
+ * @param threads worker threads for the evaluations of every generation and restart; does not change the result
  * @param stopCost a restart stops after the generation in which its best-ever cost became {@code <=} this;
  *     {@link #NO_STOP_COST} turns it off
  * @param covariance diagonal (separable, the original) or full covariance
- * @param strategy which CMA-ES runs: Commons Math's (the default) or the clean-room separable one with the
- *     constants of Hansen's Java CMA-ES 0.99.40 that the original used ({@link Strategy}); null (a run.json
- *     written before the field existed) means {@link Strategy#COMMONS}
+ * @param strategy which CMA-ES runs ({@link Strategy}): Hansen's CMA-ES 0.99.40 as the original ran it (the
+ *     default) or Commons Math's; null (a run.json written before the field existed, when Commons was the
+ *     only engine) means {@link Strategy#COMMONS}
  */
 public record SearchSettings(
     int iterations,
@@ -58,20 +59,32 @@ public record SearchSettings(
 
   /** Which CMA-ES implementation a restart runs. */
   public enum Strategy {
-    /** Commons Math 3.6.1's {@code CMAESOptimizer} (docs/optimizer.md lists where it differs from the original). */
-    COMMONS,
     /**
-     * {@link SeparableCma}: separable CMA-ES with the strategy parameters and update rules of Hansen's Java
-     * CMA-ES 0.99.40 (the original's library); diagonal covariance only.
+     * {@link HansenCma}: Hansen's Java CMA-ES 0.99.40 as the original program drove it, bit for bit, ask/tell:
+     * every generation evaluated in parallel and checkpointed. The default; {@code original} on the command line
+     * is another name for it.
      */
-    ORIGINAL
+    HANSEN,
+    /**
+     * Commons Math 3.6.1's {@code CMAESOptimizer}, the independent cross-check (docs/optimizer.md lists where it
+     * differs): one evaluation at a time, restarts in parallel, no checkpoint within a restart.
+     */
+    COMMONS;
+
+    /** The command line's name: {@code hansen} (or {@code original}) and {@code commons}. */
+    public static Strategy parse(String name) {
+      return switch (name.strip().toLowerCase(java.util.Locale.ROOT)) {
+        case "hansen", "original" -> HANSEN;
+        case "commons" -> COMMONS;
+        default -> throw new IllegalArgumentException("unknown strategy '" + name + "' (valid: hansen, original, "
+            + "commons)");
+      };
+    }
   }
 
   public SearchSettings {
     Objects.requireNonNull(covariance, "covariance");
     strategy = strategy == null ? Strategy.COMMONS : strategy;
-    require(strategy == Strategy.COMMONS || covariance == Covariance.DIAGONAL,
-        "the original strategy is separable: it adapts a diagonal covariance only");
     initialVector = List.copyOf(Objects.requireNonNull(initialVector, "initialVector"));
     require(iterations >= 1, "iterations must be >= 1, was " + iterations);
     require(population == 0 || population >= 2, "population must be 0 (default) or >= 2, was " + population);
@@ -93,7 +106,7 @@ public record SearchSettings(
   public static SearchSettings original(int iterations, double stopCost) {
     return new SearchSettings(
         iterations, 0, 0.2, 0.05, List.of(), 0L, 1, false, defaultThreads(), stopCost, Covariance.DIAGONAL,
-        Strategy.COMMONS);
+        Strategy.HANSEN);
   }
 
   /** All available processors. */
@@ -103,7 +116,7 @@ public record SearchSettings(
 
   /** The original's default population for dimension n: 4 + floor(3 ln n). */
   public static int defaultPopulation(int dimension) {
-    return 4 + (int) Math.floor(3 * StrictMath.log(dimension));
+    return CmaParameters.defaultLambda(dimension);
   }
 
   /** Population of restart k for dimension n. */

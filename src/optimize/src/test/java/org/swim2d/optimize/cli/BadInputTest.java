@@ -19,6 +19,12 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.swim2d.optimize.run.RunDirectory;
+import org.swim2d.optimize.search.CmaOptions;
+import org.swim2d.optimize.search.CmaParameters;
+import org.swim2d.optimize.search.HansenCma;
+import org.swim2d.optimize.search.JavaRandom;
+import org.swim2d.optimize.search.RestartState;
 
 /**
  * Every kind of bad input gives one line on stderr that says what is wrong, exit status 2, no stack trace, and
@@ -47,6 +53,24 @@ class BadInputTest {
     Files.writeString(inputs.resolve("oldrun/run.json"), "{}", StandardCharsets.UTF_8);
     Files.createDirectories(inputs.resolve("notarun"));
     Files.writeString(inputs.resolve("afile"), "x");
+    // Two interrupted runs of paddle speed2, seed 3: one with a torn-up checkpoint, one with another search's.
+    for (String name : List.of("damaged", "foreign")) {
+      Path run = inputs.resolve(name);
+      assertEquals(0, Cli.run("paddle", "speed2", "--iterations", "2", "--seed", "3", "--quiet", "--out",
+          run.toString()).status());
+      Path json = run.resolve("run.json");
+      var mapper = new com.fasterxml.jackson.databind.ObjectMapper();
+      var tree = (com.fasterxml.jackson.databind.node.ObjectNode) mapper.readTree(json.toFile());
+      var outcome = (com.fasterxml.jackson.databind.node.ObjectNode) tree.get("outcome");
+      outcome.put("interrupted", true).put("status", "interrupted").putArray("restarts");
+      Files.writeString(json, mapper.writeValueAsString(tree));
+    }
+    Files.createDirectories(inputs.resolve("damaged/state"));
+    Files.writeString(inputs.resolve("damaged/state/restart-0.json"), "{\"format\" : \"swim2d-checkpoint/1\", ");
+    HansenCma other = new HansenCma(CmaParameters.of(7, 5, 2), CmaOptions.original(2, 1e-10), new double[7], 0.2,
+        true, new JavaRandom(3));
+    other.updateDistribution(new double[] {other.samplePopulation().length, 1, 2, 3, 4});
+    RunDirectory.create(inputs.resolve("foreign")).writeState(new RestartState(0, 3, 5, other.state(), 0));
   }
 
   static Stream<Arguments> cases() {
@@ -105,12 +129,20 @@ class BadInputTest {
         Arguments.of("paddle --out {in}/oldrun", "oldrun already holds a run (run.json); continue it with --resume"),
         Arguments.of("paddle --out {in}/afile", "afile: exists and is not a folder"),
         Arguments.of("--resume {in}/notarun", "notarun/run.json: file not found"),
-        Arguments.of("--resume {in}/oldrun", "oldrun/run.json: cannot read the run record"),
+        Arguments.of("--resume {in}/oldrun", "oldrun/run.json: not a swim2d run record"),
+        Arguments.of("--resume {in}/damaged", "damaged/state/restart-0.json: damaged checkpoint"),
+        Arguments.of("--resume {in}/foreign", "checkpoint of restart 0 has population 5, these settings give 9"),
         Arguments.of("--resume {in}/missing", "missing: not a folder"),
         Arguments.of("paddle --resume {in}/oldrun", "only --threads and --quiet may be given with it"),
         Arguments.of("--resume {in}/oldrun --strategy original", "only --threads and --quiet may be given with it"),
-        Arguments.of("paddle speed2 --strategy hansen --out {out}/r", "Invalid value for option '--strategy'"),
-        Arguments.of("paddle speed2 --strategy original --full-covariance --out {out}/r", "--strategy original is separable"),
+        Arguments.of("paddle speed2 --strategy bogus --out {out}/r",
+            "Invalid value for option '--strategy': unknown strategy 'bogus' (valid: hansen, original, commons)"),
+        Arguments.of("cma-trace --function sphere --dimension 5 --seed 1",
+            "Invalid value for option '--function': expected one of [ELLIPSOID, ROSENBROCK, FLAT]"),
+        Arguments.of("cma-trace --function flat --dimension 1 --seed 1", "--dimension must be in [2, 10000], was 1"),
+        Arguments.of("cma-trace --function flat --dimension 5 --seed 1 --iterations 0",
+            "--iterations must be in [1, 10000000], was 0"),
+        Arguments.of("cma-trace --function flat --seed 1", "Missing required option: '--dimension=N'"),
         Arguments.of("--out {out}/r", "name a character to optimize (valid: "),
         Arguments.of("evaluate paddle speed2 " + paddle + " --seconds -5 --json", "--seconds must be in (0, 86400], was -5"));
   }

@@ -14,79 +14,149 @@ import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import java.util.function.Predicate;
+import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
- * Ctrl-C in a real JVM: the shutdown hook writes the best so far with run.json saying interrupted, and
- * {@code --resume} finishes the run with exactly the result of an uninterrupted one.
+ * A real JVM killed with SIGKILL at several moments (before its first generation, in the middle of a restart,
+ * with one restart done, and again while it resumes), or stopped with Ctrl-C: {@code --resume} always finishes
+ * with params.csv and history.csv byte for byte those of the uninterrupted run, and the same restarts in run.json.
  */
 class InterruptResumeTest {
   private static final ObjectMapper JSON = new ObjectMapper();
-  // Long enough (5 x 200 generations, ~1.5 s each) that the run is still going well after its first checkpoint.
-  private static final String[] RUN = {"paddle", "speed2", "--iterations", "200", "--restarts", "5", "--seed", "9",
-      "--threads", "1", "--quiet"};
+  /** Two restarts at once on two threads, ~100 generations each: a few seconds, long enough to kill anywhere. */
+  private static final String[] RUN = {"paddle", "speed2", "--iterations", "100", "--restarts", "2", "--seed", "9",
+      "--threads", "2", "--quiet"};
 
-  @TempDir Path tmp;
+  @TempDir static Path tmp;
+  private static Path whole;
+
+  @BeforeAll
+  static void uninterrupted() {
+    whole = tmp.resolve("whole");
+    assertEquals(0, Cli.run(with(RUN, "--out", whole.toString())).status());
+  }
+
+  @Test
+  void sigkillAtAnyMomentThenResumeEqualsTheUninterruptedRun() throws Exception {
+    record Moment(String name, Predicate<Path> reached) {}
+    List<Moment> moments = List.of(
+        new Moment("as soon as run.json exists", run -> Files.exists(run.resolve("run.json"))),
+        new Moment("after 40 generations", run -> rows(run) >= 40),
+        new Moment("after the first completed restart",
+            run -> rows(run) >= 100 && !Files.exists(run.resolve("state/restart-0.json"))
+                || !Files.exists(run.resolve("state/restart-1.json")) && rows(run) >= 100));
+    for (Moment m : moments) {
+      Path run = tmp.resolve("kill-" + moments.indexOf(m));
+      Process p = start(run, RUN);
+      waitFor(p, run, m.reached(), m.name());
+      p.destroyForcibly(); // SIGKILL: no hook runs, nothing is flushed but what was already written
+      assertTrue(p.waitFor(30, TimeUnit.SECONDS));
+      JsonNode killed = JSON.readTree(run.resolve("run.json").toFile());
+      assertEquals("running", killed.get("outcome").get("status").asText(), m.name() + ": run.json after a kill");
+
+      Cli.Run resumed = Cli.run("--resume", run.toString(), "--quiet", "--threads", "1");
+      assertEquals(0, resumed.status(), m.name() + ": " + resumed);
+      assertSameAsWhole(run, m.name());
+    }
+  }
+
+  @Test
+  void killedTwiceOnceWhileResuming() throws Exception {
+    Path run = tmp.resolve("twice");
+    Process p = start(run, RUN);
+    waitFor(p, run, r -> rows(r) >= 30, "30 generations");
+    p.destroyForcibly();
+    assertTrue(p.waitFor(30, TimeUnit.SECONDS));
+    int before = rows(run);
+    Process again = start(run, "--resume", run.toString(), "--quiet", "--threads", "2");
+    waitFor(again, run, r -> rows(r) >= before + 40, "40 more generations");
+    again.destroyForcibly();
+    assertTrue(again.waitFor(30, TimeUnit.SECONDS));
+    assertEquals(0, Cli.run("--resume", run.toString(), "--quiet").status());
+    assertSameAsWhole(run, "killed twice");
+  }
 
   @Test
   void ctrlCWritesTheBestSoFarAndResumeFinishesTheSameRun() throws Exception {
-    Path run = tmp.resolve("run");
-    Process p = start(run);
-    Path json = run.resolve("run.json");
-    long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
-    while (!Files.exists(json) && p.isAlive() && System.nanoTime() < deadline) {
-      Thread.sleep(20); // the checkpoint after the first completed restart
-    }
-    assertTrue(p.isAlive(), "the run should still be going after its first restart: " + output(p));
+    Path run = tmp.resolve("ctrlc");
+    Process p = start(run, RUN);
+    waitFor(p, run, r -> rows(r) >= 50, "50 generations");
     interrupt(p);
     if (!p.waitFor(5, TimeUnit.SECONDS)) {
       p.destroy(); // SIGINT is ignored when the JVM inherits it ignored (a background job); SIGTERM runs the same hook
     }
     assertTrue(p.waitFor(60, TimeUnit.SECONDS), "exits after Ctrl-C");
-    String printed = output(p);
-    System.out.println("interrupted run exited with status " + p.exitValue());
+    String printed = Files.readString(run.resolveSibling(run.getFileName() + ".out"));
     assertTrue(p.exitValue() == 130 || p.exitValue() == 143, printed); // 128 + SIGINT or SIGTERM
     assertTrue(printed.contains("INTERRUPTED, best so far"), printed);
     assertTrue(printed.contains("--resume " + run), printed);
-
-    JsonNode info = JSON.readTree(json.toFile());
-    assertTrue(info.get("outcome").get("interrupted").asBoolean(), info.toString());
-    int completed = 0;
+    JsonNode info = JSON.readTree(run.resolve("run.json").toFile());
+    assertEquals("interrupted", info.get("outcome").get("status").asText());
+    assertTrue(info.get("outcome").get("interrupted").asBoolean());
     for (JsonNode r : info.get("outcome").get("restarts")) {
-      completed += r.get("stop").asText().equals("INTERRUPTED") ? 0 : 1;
+      assertTrue(r.get("generations").asInt() > 0, "run.json says how far each restart got: " + r);
     }
-    assertTrue(completed >= 1 && completed < 5, completed + " restarts completed before Ctrl-C");
     assertTrue(Files.size(run.resolve("params.csv")) > 0);
     assertTrue(Files.size(run.resolve("convergence.png")) > 0);
 
     Cli.Run resumed = Cli.run("--resume", run.toString(), "--quiet", "--threads", "2");
     assertEquals(0, resumed.status(), resumed.toString());
-    JsonNode after = JSON.readTree(json.toFile());
-    assertFalse(after.get("outcome").get("interrupted").asBoolean());
-    assertEquals(5, after.get("outcome").get("restarts").size());
+    assertSameAsWhole(run, "Ctrl-C");
+    assertFalse(Files.exists(run.resolve("state")), "no checkpoints left once the run completed");
     Cli.Run again = Cli.run("--resume", run.toString());
     assertEquals(2, again.status(), "a completed run cannot be resumed: " + again);
-
-    Path whole = tmp.resolve("whole");
-    List<String> args = new ArrayList<>(List.of(RUN));
-    args.addAll(List.of("--out", whole.toString()));
-    assertEquals(0, Cli.run(args.toArray(new String[0])).status());
-    assertArrayEquals(Files.readAllBytes(whole.resolve("params.csv")), Files.readAllBytes(run.resolve("params.csv")),
-        "interrupted + resumed == uninterrupted");
-    JsonNode w = JSON.readTree(whole.resolve("run.json").toFile());
-    assertEquals(w.get("outcome").get("restarts"), after.get("outcome").get("restarts"));
-    assertEquals(OptimizeCommandTest.historyWithoutTimes(whole), OptimizeCommandTest.historyWithoutTimes(run));
+    assertTrue(again.err().contains("the run completed; there is nothing to resume"), again.err());
   }
 
-  private static Process start(Path run) throws IOException {
+  private static void assertSameAsWhole(Path run, String what) throws IOException {
+    assertArrayEquals(Files.readAllBytes(whole.resolve("params.csv")), Files.readAllBytes(run.resolve("params.csv")),
+        what + ": params.csv");
+    assertArrayEquals(Files.readAllBytes(whole.resolve("history.csv")),
+        Files.readAllBytes(run.resolve("history.csv")), what + ": history.csv");
+    JsonNode w = JSON.readTree(whole.resolve("run.json").toFile()).get("outcome");
+    JsonNode r = JSON.readTree(run.resolve("run.json").toFile()).get("outcome");
+    assertEquals(w.get("restarts"), r.get("restarts"), what + ": run.json restarts");
+    assertEquals("completed", r.get("status").asText());
+  }
+
+  /** History rows written so far (0 while there is no file). */
+  private static int rows(Path run) {
+    try {
+      return Math.max(0, (int) Files.readString(run.resolve("history.csv")).chars().filter(c -> c == '\n').count() - 1);
+    } catch (IOException e) {
+      return 0;
+    }
+  }
+
+  private static void waitFor(Process p, Path run, Predicate<Path> reached, String what) throws Exception {
+    long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+    while (!reached.test(run) && p.isAlive() && System.nanoTime() < deadline) {
+      Thread.sleep(5);
+    }
+    assertTrue(p.isAlive(), "the run should still be going " + what + ": " + Files.readString(
+        run.resolveSibling(run.getFileName() + ".out")));
+  }
+
+  private static Process start(Path run, String... args) throws IOException {
     String classpath = System.getProperty("surefire.test.class.path", System.getProperty("java.class.path"));
     List<String> cmd = new ArrayList<>(List.of(Paths.get(System.getProperty("java.home"), "bin", "java").toString(),
         "-cp", classpath, "-Dswim2d.root=" + Cli.root(), SwimOptimize.class.getName()));
-    cmd.addAll(List.of(RUN));
-    cmd.addAll(List.of("--out", run.toString()));
+    cmd.addAll(List.of(args));
+    if (args[0].equals(RUN[0])) {
+      cmd.addAll(List.of("--out", run.toString()));
+    }
     return new ProcessBuilder(cmd).redirectErrorStream(true)
-        .redirectOutput(run.resolveSibling("out.txt").toFile()).start();
+        .redirectOutput(ProcessBuilder.Redirect.appendTo(run.resolveSibling(run.getFileName() + ".out").toFile()))
+        .start();
+  }
+
+  private static String[] with(String[] args, String... more) {
+    List<String> all = new ArrayList<>(List.of(args));
+    all.addAll(List.of(more));
+    return all.toArray(new String[0]);
   }
 
   /** SIGINT, as Ctrl-C sends; SIGTERM (which runs the same hook) where there is no kill command. */
@@ -96,10 +166,5 @@ class InterruptResumeTest {
     } catch (IOException noKill) {
       p.destroy();
     }
-  }
-
-  private String output(Process p) throws IOException {
-    Path f = tmp.resolve("out.txt");
-    return Files.exists(f) ? Files.readString(f) : "";
   }
 }

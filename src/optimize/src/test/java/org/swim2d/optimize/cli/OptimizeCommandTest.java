@@ -55,13 +55,9 @@ class OptimizeCommandTest {
   }
 
   /** history.csv without the elapsed column (wall time is the one thing allowed to differ). */
-  static List<String> historyWithoutTimes(Path run) throws IOException {
-    return Files.readAllLines(run.resolve("history.csv")).stream().map(l -> l.substring(0, l.lastIndexOf(',')))
-        .toList();
-  }
-
   @ParameterizedTest(name = "{0} {1}")
-  @CsvSource({"paddle, speed2, 6, commons", "tadpole, highIters, 4, commons", "paddle, speed2, 6, original"})
+  @CsvSource({"paddle, speed2, 6, hansen", "tadpole, highIters, 4, hansen", "paddle, speed2, 6, commons",
+      "paddle, speed2, 6, original"})
   void shortSeededRunsImproveAndRepeatBitForBitForAnyThreadCount(String character, String experiment,
       String iterations, String strategy) throws IOException {
     String[] args = {character, experiment, "--iterations", iterations, "--seed", "11", "--restarts", "2",
@@ -79,16 +75,18 @@ class OptimizeCommandTest {
     for (Path other : List.of(b, c)) {
       assertArrayEquals(Files.readAllBytes(a.resolve("params.csv")), Files.readAllBytes(other.resolve("params.csv")),
           other + "/params.csv");
-      assertEquals(historyWithoutTimes(a), historyWithoutTimes(other), other + "/history.csv");
+      assertArrayEquals(Files.readAllBytes(a.resolve("history.csv")),
+          Files.readAllBytes(other.resolve("history.csv")), other + "/history.csv");
     }
     JsonNode runA = JSON.readTree(a.resolve("run.json").toFile());
     JsonNode runC = JSON.readTree(c.resolve("run.json").toFile());
     assertEquals(runA.get("outcome"), runC.get("outcome"), "same restarts, costs and vectors");
     assertEquals(1, runA.get("settings").get("threads").asInt());
     assertEquals(2, runC.get("settings").get("threads").asInt());
-    assertEquals(strategy.toUpperCase(java.util.Locale.ROOT), runA.get("settings").get("strategy").asText());
-    // params.csv names the strategy only when it is not the default, so default files are as before.
-    assertEquals(strategy.equals("commons") ? null : strategy, params(a, character).get("strategy").orElse(null));
+    String recorded = strategy.equals("commons") ? "COMMONS" : "HANSEN"; // 'original' names the default
+    assertEquals(recorded, runA.get("settings").get("strategy").asText());
+    // params.csv names the strategy only when it is not the default.
+    assertEquals(strategy.equals("commons") ? "commons" : null, params(a, character).get("strategy").orElse(null));
   }
 
   @Test
@@ -113,7 +111,7 @@ class OptimizeCommandTest {
     assertFalse(info.get("outcome").get("interrupted").asBoolean());
     assertEquals(5, info.get("settings").get("seed").asLong());
     assertEquals(3, info.get("settings").get("iterations").asInt());
-    assertEquals(1 + 3 * 9, info.get("outcome").get("evaluations").asInt());
+    assertEquals(3 * 9 + 1, info.get("outcome").get("evaluations").asInt(), "3 generations and the final mean");
     assertEquals("speed1", info.get("subject").get("experiment").asText());
     assertEquals(CharacterLibrary.locate().load("paddle").contentHash(),
         info.get("subject").get("characterHash").asText());
@@ -122,7 +120,7 @@ class OptimizeCommandTest {
     assertEquals(p.cost().orElseThrow(), replay.get("cost").asDouble(), 0, "replay gives the recorded cost");
     assertEquals(info.get("outcome").get("bestTerms").get("speed").asDouble(),
         replay.get("terms").get("speed").asDouble(), 0);
-    assertEquals(3 * 1 + 1, Files.readAllLines(run.resolve("history.csv")).size() - 1, "generations 0..3");
+    assertEquals(3, Files.readAllLines(run.resolve("history.csv")).size() - 1, "generations 1..3");
   }
 
   @Test

@@ -29,7 +29,7 @@ class ProgressTest {
     List<String> lines = bytes.toString(StandardCharsets.UTF_8).lines().toList();
     assertEquals(21, lines.size(), String.join("\n", lines)); // every 2 of 40 generations, plus "done"
     assertTrue(lines.get(0).matches(
-        "restart 0 gen 2/40 evals 13 best \\d\\.\\d{3}e-?\\d+ sigma \\S+ \\d+\\.\\d eval/s"), lines.get(0));
+        "restart 0 gen 2/40 evals 12 best \\d\\.\\d{3}e-?\\d+ sigma \\S+ \\d+\\.\\d eval/s"), lines.get(0));
     assertTrue(lines.get(20).startsWith("restart 0 done after 40 generations, 241 evals: best "), lines.get(20));
   }
 

@@ -77,7 +77,8 @@ class RunDirectoryTest {
     RunInfo back = RunDirectory.readRunInfo(run.folder());
     assertEquals(info, back);
     assertEquals(result.completedRestarts(), RunDirectory.readCompletedRestarts(run.folder()));
-    assertEquals(history.rows(), RunDirectory.readHistory(run.folder()));
+    assertEquals(withoutTimes(history.rows()), withoutTimes(RunDirectory.readHistory(run.folder())),
+        "every column but the wall time, which history.csv leaves to run.json");
     assertEquals(result.bestCost(), back.outcome().bestCost());
     assertEquals(result.evaluations(), back.outcome().evaluations());
     assertEquals(-7, back.settings().seed());
@@ -106,22 +107,29 @@ class RunDirectoryTest {
   }
 
   @Test
-  void theStrategyIsRecordedAndAnOlderRunJsonWithoutItIsCommons() throws IOException {
-    SearchSettings original = SearchSettings.original(3, SearchSettings.NO_STOP_COST).withThreads(1)
-        .withStrategy(SearchSettings.Strategy.ORIGINAL);
-    SearchResult result = new CmaesSearch(original, 3).run(SPHERE);
+  void theStrategyIsRecordedAndOlderRunJsonsReadAsTheyWereMade() throws IOException {
+    SearchSettings hansen = SearchSettings.original(3, SearchSettings.NO_STOP_COST).withThreads(1);
+    assertEquals(SearchSettings.Strategy.HANSEN, hansen.strategy(), "the default");
+    SearchResult result = new CmaesSearch(hansen, 3).run(SPHERE);
     RunDirectory run = RunDirectory.create(dir.resolve("s"));
-    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), original, result,
+    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), hansen, result,
         Map.of(), RunTimes.start().stop()));
     String json = Files.readString(run.file(RunDirectory.RUN_JSON));
-    assertTrue(json.contains("\"strategy\" : \"ORIGINAL\""), json);
-    assertEquals(original, RunDirectory.readRunInfo(run.folder()).settings());
+    assertTrue(json.contains("\"strategy\" : \"HANSEN\""), json);
+    assertTrue(json.contains("\"format\" : \"swim2d-run/2\""), json);
+    assertEquals(hansen, RunDirectory.readRunInfo(run.folder()).settings());
 
-    Files.writeString(run.file(RunDirectory.RUN_JSON),
-        json.replace(",\n    \"strategy\" : \"ORIGINAL\"", ""));
-    SearchSettings old = RunDirectory.readRunInfo(run.folder()).settings();
-    assertEquals(SearchSettings.Strategy.COMMONS, old.strategy());
-    assertEquals(original.withStrategy(SearchSettings.Strategy.COMMONS), old);
+    // Format 1 without a strategy: Commons, the only engine then.
+    String old = json.replace(",\n    \"strategy\" : \"HANSEN\"", "").replace("swim2d-run/2", "swim2d-run/1");
+    Files.writeString(run.file(RunDirectory.RUN_JSON), old);
+    SearchSettings read = RunDirectory.readRunInfo(run.folder()).settings();
+    assertEquals(hansen.withStrategy(SearchSettings.Strategy.COMMONS), read);
+
+    // Format 1 of the former clean-room 'original' strategy: a one-line reason, not a wrong resume.
+    Files.writeString(run.file(RunDirectory.RUN_JSON), json.replace("\"HANSEN\"", "\"ORIGINAL\"")
+        .replace("swim2d-run/2", "swim2d-run/1"));
+    InputException e = assertThrows(InputException.class, () -> RunDirectory.readRunInfo(run.folder()));
+    assertTrue(e.getMessage().contains("earlier separable 'original' strategy"), e.getMessage());
   }
 
   @Test

@@ -24,9 +24,14 @@ import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.CMAESOptimizer;
 import org.apache.commons.math3.random.MersenneTwister;
 import org.junit.jupiter.api.Test;
 
+/**
+ * The search with Commons Math's CMAESOptimizer (the cross-check engine): convergence, determinism, restarts,
+ * best-ever, stop cost, cancel, resume by restarts, penalties. HansenSearchTest holds the same for the default
+ * engine.
+ */
 class CmaesSearchTest {
-  private static final SearchSettings BASE =
-      SearchSettings.original(200, SearchSettings.NO_STOP_COST).withSeed(42).withThreads(1);
+  private static final SearchSettings BASE = SearchSettings.original(200, SearchSettings.NO_STOP_COST)
+      .withSeed(42).withThreads(1).withStrategy(SearchSettings.Strategy.COMMONS);
 
   @Test
   void sphereConverges() {

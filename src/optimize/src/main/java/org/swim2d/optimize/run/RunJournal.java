@@ -1,0 +1,168 @@
+package org.swim2d.optimize.run;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.TreeMap;
+import org.swim2d.optimize.cost.EpisodeResult;
+import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.optimize.search.GenerationStats;
+import org.swim2d.optimize.search.RestartResult;
+import org.swim2d.optimize.search.RestartState;
+import org.swim2d.optimize.search.ResumePoint;
+import org.swim2d.optimize.search.SearchListener;
+import org.swim2d.optimize.search.SearchResult;
+import org.swim2d.optimize.search.StopReason;
+
+/**
+ * Keeps a run folder a checkpoint of the search it watches, so a run killed at any moment resumes from the last
+ * complete generation: run.json when the run starts (status running), a flushed history.csv row and the
+ * restart's state file after every generation (in that order), params.csv and run.json after every completed
+ * restart (and run.json's progress at most once a second), and everything at the end ({@link #finish}). The
+ * command line and the GUI's Optimize panel both run through here, so their folders are the same.
+ *
+ * @implNote Listener calls arrive serialized (the search's contract); {@link #finish} comes after the search.
+ */
+public final class RunJournal implements SearchListener, AutoCloseable {
+  /** The least time between two progress rewrites of run.json. */
+  private static final long PROGRESS_NANOS = 1_000_000_000L;
+
+  private final RunDirectory dir;
+  private final RunRecord record;
+  private final Evaluator evaluator;
+  private final RunTimes.Clock clock;
+  private final RunTimes before;
+  private final List<RestartResult> done;
+  private final Map<Integer, RestartResult> running = new TreeMap<>();
+  private final List<GenerationStats> rows;
+  private final HistoryLog log;
+  private long lastProgress = System.nanoTime();
+
+  /**
+   * Starts the journal of a new run ({@code resume} empty) or of a resumed one: rewrites history.csv with the
+   * rows the resume keeps (those of completed restarts, and of the others up to their checkpoint) and writes
+   * run.json with status running.
+   *
+   * @param history the earlier run's rows (empty for a new run)
+   * @param before the earlier sessions' times (null for a new run); the new times add to them
+   */
+  public RunJournal(RunDirectory dir, RunRecord record, Evaluator evaluator, ResumePoint resume,
+      List<GenerationStats> history, RunTimes before) {
+    this.dir = Objects.requireNonNull(dir, "dir");
+    this.record = Objects.requireNonNull(record, "record");
+    this.evaluator = Objects.requireNonNull(evaluator, "evaluator");
+    this.clock = RunTimes.start();
+    this.before = before;
+    this.done = new ArrayList<>(resume.completed());
+    this.rows = new ArrayList<>(kept(history, resume));
+    for (RestartState s : resume.interrupted()) {
+      running.put(s.restart(), progress(s));
+    }
+    this.log = dir.openHistory(sorted(rows));
+    writeRunInfo(RunOutcome.RUNNING);
+  }
+
+  /** The rows a resume keeps: all rows of completed restarts, the others' up to their checkpoint's generation. */
+  static List<GenerationStats> kept(List<GenerationStats> history, ResumePoint resume) {
+    Map<Integer, Long> upTo = new TreeMap<>();
+    resume.completed().forEach(r -> upTo.put(r.restart(), Long.MAX_VALUE));
+    resume.interrupted().forEach(s -> upTo.put(s.restart(), s.engine().iteration()));
+    return history.stream().filter(g -> g.generation() <= upTo.getOrDefault(g.restart(), -1L)).toList();
+  }
+
+  @Override
+  public void onGeneration(GenerationStats stats) {
+    rows.add(stats);
+    log.append(stats);
+  }
+
+  @Override
+  public void onCheckpoint(RestartState state) {
+    dir.writeState(state);
+    running.put(state.restart(), progress(state));
+    if (System.nanoTime() - lastProgress >= PROGRESS_NANOS) {
+      writeRunInfo(RunOutcome.RUNNING);
+    }
+  }
+
+  @Override
+  public void onRestartDone(RestartResult r) {
+    if (!r.completed()) {
+      return;
+    }
+    done.add(r);
+    running.remove(r.restart());
+    SearchResult so = new SearchResult(done, true);
+    dir.writeParams(record.character().layout(), so.bestVector(), record.metadata(so.bestCost()));
+    writeRunInfo(RunOutcome.RUNNING);
+    dir.deleteState(r.restart());
+  }
+
+  /**
+   * The final files: params.csv of the winner, history.csv in restart order, run.json (completed, or
+   * interrupted with the checkpoints kept for {@code --resume}) with the winner's replayed cost terms, and
+   * convergence.png. Returns the winner's evaluation, or null if nothing was evaluated.
+   */
+  public EpisodeResult finish(SearchResult result, String plotTitle) {
+    log.close();
+    EpisodeResult best = null;
+    Map<String, Double> terms = Map.of();
+    if (result.best().isPresent()) {
+      best = evaluator.evaluate(result.bestVector());
+      terms = RunRecord.termsOf(best);
+      dir.writeParams(record.character().layout(), result.bestVector(), record.metadata(result.bestCost()));
+    }
+    List<GenerationStats> ordered = sorted(rows);
+    dir.writeHistory(ordered);
+    dir.writeRunInfo(RunInfo.of(record.subject(), record.search(), RunOutcome.of(result, terms), times()));
+    if (plotTitle != null) {
+      dir.writePlot(ordered, plotTitle);
+    }
+    if (!result.interrupted()) {
+      result.restarts().forEach(r -> dir.deleteState(r.restart()));
+    }
+    return best;
+  }
+
+  /** Every row so far, by restart then generation. */
+  public List<GenerationStats> rows() {
+    return sorted(rows);
+  }
+
+  @Override
+  public void close() {
+    log.close();
+  }
+
+  private void writeRunInfo(String status) {
+    List<RestartResult> all = new ArrayList<>(done);
+    all.addAll(running.values());
+    SearchResult so = new SearchResult(all, true);
+    dir.writeRunInfo(RunInfo.of(record.subject(), record.search(), RunOutcome.of(so, Map.of(), status), times()));
+    lastProgress = System.nanoTime();
+  }
+
+  private RunTimes times() {
+    RunTimes now = clock.stop();
+    return before == null ? now : new RunTimes(before.startTime(), now.endTime(),
+        before.wallSeconds() + now.wallSeconds(), before.cpuSeconds() < 0 || now.cpuSeconds() < 0 ? -1
+            : before.cpuSeconds() + now.cpuSeconds());
+  }
+
+  /** How far a checkpointed restart got, as run.json lists it (not completed). */
+  private static RestartResult progress(RestartState s) {
+    var e = s.engine();
+    return new RestartResult(s.restart(), s.seed(), s.population(),
+        e.bestX().isEmpty() ? Double.POSITIVE_INFINITY : e.bestCost(),
+        e.bestX().isEmpty() ? e.mean() : e.bestX(), Math.max(1, e.evaluations()), (int) e.iteration(),
+        s.penalised(), StopReason.INTERRUPTED, List.of());
+  }
+
+  private static List<GenerationStats> sorted(List<GenerationStats> rows) {
+    return rows.stream()
+        .sorted(Comparator.comparingInt(GenerationStats::restart).thenComparingInt(GenerationStats::generation))
+        .toList();
+  }
+}
