@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
+import java.net.URISyntaxException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -201,9 +202,12 @@ class ParameterFileTest {
     }
   }
 
+  /** The original program's files, copied into this module's test resources. */
   private static Path originalParams() {
-    // shared/ sits beside the checkout (on CI too).
-    Path root = Path.of(System.getProperty("swim2d.root", "../.."));
-    return root.resolve("../shared/data/original-params").normalize();
+    try {
+      return Path.of(ParameterFileTest.class.getResource("/original-params/tadpole.csv").toURI()).getParent();
+    } catch (URISyntaxException e) {
+      throw new IllegalStateException(e);
+    }
   }
 }
