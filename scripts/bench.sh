@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Performance benchmarks (issue 7, docs/performance.md). Not a test: nothing here fails on a slow machine.
+# Performance benchmarks (docs/performance.md). Not a test: nothing here fails on a slow machine.
 #
 #   1. episode vs bare JBox2D vs fluid alone, per character, interleaved in one warm JVM (Interleaved), and the
 #      same benchmarks under JMH with the GC profiler (allocation per step); one table (BenchReport);
@@ -10,7 +10,8 @@
 #
 # Usage, from anywhere:  scripts/bench.sh [--no-build] [--skip-e2e]
 # Environment: BENCH_OUT (output folder, default runs/bench-<time>), INTERLEAVED_SECONDS (per character, default
-# 12), SWIM2D_ORIGINAL_PARAMS (the original's parameter files, for the human; default ../shared/data/original-params).
+# 12), SWIM2D_ORIGINAL_PARAMS (the original's parameter files, used where params/ lacks one; default
+# src/optimize/src/test/resources/original-params, the checkout's copies).
 # Takes about 5 minutes on 2 cores. Everything it measures is also written to the output folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,7 +30,7 @@ out=${BENCH_OUT:-runs/bench-$(date +%Y%m%d-%H%M%S)}
 mkdir -p "$out"
 jar=src/bench/target/benchmarks.jar
 opt=dist/swim-optimize.jar
-orig=${SWIM2D_ORIGINAL_PARAMS:-../shared/data/original-params}
+orig=${SWIM2D_ORIGINAL_PARAMS:-src/optimize/src/test/resources/original-params}
 props=(-Dswim2d.originalParams="$orig")
 
 if [ "$build" = 1 ] || [ ! -f "$jar" ]; then

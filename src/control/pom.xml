@@ -31,6 +31,13 @@
   </dependencies>
 
   <build>
+    <resources>
+      <!-- The checkout's characters/ go into the jar, so a jar copied anywhere has them (CharacterLibrary). -->
+      <resource>
+        <directory>${project.basedir}/../../characters</directory>
+        <targetPath>org/swim2d/characters</targetPath>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -15,16 +15,20 @@ import org.swim2d.optimize.io.ParameterFile;
 
 /**
  * The three benchmarked characters with a fixed parameter vector each, and the original program's
- * least-disturbed median episode time for the same character (original-facts 13.1).
+ * least-disturbed median episode time for the same character (docs/original.md, section 13.1).
  *
- * <p>The vector comes from {@code params/<file>} if the checkout has it, else from the original's file of the
- * same name in {@code -Dswim2d.originalParams} (default {@code ../shared/data/original-params}), else the CMA-ES
- * start vector (every coordinate 0.05). {@link Fixture#paramsSource()} says which.
+ * <p>The vector comes from {@code params/<file>} of the checkout ({@code -Dswim2d.root}, else the working
+ * directory) if it has it, else from the original's file of the same name in {@code -Dswim2d.originalParams}
+ * (default: the copies in the test resources, {@value #ORIGINAL_PARAMS}), else the CMA-ES start vector (every
+ * coordinate 0.05). {@link Fixture#paramsSource()} says which.
  */
 public enum BenchCase {
   PADDLE("paddle", "speed2", "paddle_speed2.csv", 600, 1.77),
   TADPOLE("tadpole", null, "tadpole.csv", 600, 4.20),
   HUMAN("humanFlyRefTraj", null, "humanFlyRefTraj.csv", 300, 9.54);
+
+  /** Where the checkout keeps its copies of the original program's parameter files. */
+  public static final String ORIGINAL_PARAMS = "src/optimize/src/test/resources/original-params";
 
   /** Character id. */
   public final String id;
@@ -34,7 +38,7 @@ public enum BenchCase {
   public final String paramsFile;
   /** Steps per episode (the experiment's length at 60 Hz). */
   public final int steps;
-  /** The original program's least-disturbed median ms per episode (facts 13.1). */
+  /** The original program's least-disturbed median ms per episode (docs/original.md, section 13.1). */
   public final double originalMs;
 
   BenchCase(String id, String experiment, String paramsFile, int steps, double originalMs) {
@@ -61,10 +65,10 @@ public enum BenchCase {
     CharacterSpec spec = library.load(id);
     ExperimentSpec exp = spec.experiment(experiment);
     EpisodeSettings settings = EpisodeSettings.defaults();
-    Path root = library.folder().toAbsolutePath().getParent();
+    Path root = Paths.get(System.getProperty("swim2d.root", "")).toAbsolutePath().normalize();
     Path curated = root.resolve("params").resolve(paramsFile);
     Path original = Paths.get(System.getProperty("swim2d.originalParams",
-        root.resolve("../shared/data/original-params").toString())).resolve(paramsFile);
+        root.resolve(ORIGINAL_PARAMS).toString())).resolve(paramsFile);
     double[] x;
     String source;
     if (Files.isRegularFile(curated)) {

@@ -20,7 +20,9 @@ import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import java.util.Set;
+import java.util.function.Function;
 import org.swim2d.control.InputException;
 import org.swim2d.control.Legacy;
 import org.swim2d.control.ParameterLayout;
@@ -69,20 +71,27 @@ public final class CharacterLoader {
    * gives the same character with legacy switches applied.
    */
   public static CharacterSpec load(Path file) {
-    Source source = read(file);
-    return source.resolve(Set.of());
+    return load(file, Set.of());
   }
 
   /** Loads {@code file} with the given legacy switches applied. */
   public static CharacterSpec load(Path file, Set<Legacy> legacy) {
-    return read(file).resolve(legacy);
+    return read(file, missing -> Optional.empty()).resolve(legacy);
   }
 
-  private static Source read(Path file) {
+  /**
+   * Loads {@code file} with the given legacy switches applied; an included file that does not exist is asked of
+   * {@code missingInclude} (given the path it was looked for at) before it is an error.
+   */
+  public static CharacterSpec load(Path file, Set<Legacy> legacy, Function<Path, Optional<Path>> missingInclude) {
+    return read(file, missingInclude).resolve(legacy);
+  }
+
+  private static Source read(Path file, Function<Path, Optional<Path>> missingInclude) {
     MessageDigest digest = sha256();
     List<JsonNodes> files = new ArrayList<>();
     JsonNodes top = parse(file, digest).requireObject(TOP);
-    collectFiles(file, top, files, digest, new HashSet<>());
+    collectFiles(file, top, files, digest, new HashSet<>(), missingInclude);
     return new Source(file, top, files, HexFormat.of().formatHex(digest.digest()));
   }
 
@@ -178,7 +187,7 @@ public final class CharacterLoader {
 
   /** Every file in build order: each file's includes (recursively) before the file itself. */
   private static void collectFiles(Path file, JsonNodes node, List<JsonNodes> out, MessageDigest digest,
-      Set<Path> visiting) {
+      Set<Path> visiting, Function<Path, Optional<Path>> missingInclude) {
     Path real = file.toAbsolutePath().normalize();
     if (!visiting.add(real)) {
       throw node.error("includes itself (cycle through " + file.getFileName() + ")");
@@ -188,12 +197,13 @@ public final class CharacterLoader {
         if (!inc.node().isTextual()) {
           throw inc.error("must be a file name relative to this file");
         }
-        Path partFile = file.resolveSibling(inc.node().asText());
-        if (!Files.isRegularFile(partFile)) {
-          throw inc.error("included file " + partFile + " does not exist");
+        Path beside = file.resolveSibling(inc.node().asText());
+        Path partFile = Files.isRegularFile(beside) ? beside : missingInclude.apply(beside).orElse(null);
+        if (partFile == null) {
+          throw inc.error("included file " + beside + " does not exist");
         }
         JsonNodes part = parse(partFile, digest).requireObject(PART);
-        collectFiles(partFile, part, out, digest, visiting);
+        collectFiles(partFile, part, out, digest, visiting, missingInclude);
       }
     }
     out.add(node);

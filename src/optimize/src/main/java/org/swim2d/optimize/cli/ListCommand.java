@@ -21,9 +21,11 @@ import picocli.CommandLine.Spec;
     mixinStandardHelpOptions = true,
     versionProvider = VersionInfo.class,
     usageHelpAutoWidth = true,
-    description = {"Prints every character of characters/ with its experiments (name, goal, weights of the "
-        + "speed, displacement, energy and orientation terms, episode seconds, CMA-ES iteration cap, "
-        + "description), then the legacy switches of --legacy."})
+    description = {"Prints where characters are looked for (characters/ of the working directory, of "
+        + "SWIM2D_HOME, and those built into the jar; the first file of an ID wins), then every character with "
+        + "where it came from and its experiments (name, goal, weights of the speed, displacement, energy and "
+        + "orientation terms, episode seconds, CMA-ES iteration cap, description), then the legacy switches of "
+        + "--legacy."})
 final class ListCommand implements Callable<Integer> {
   @Spec CommandSpec spec;
 
@@ -35,10 +37,13 @@ final class ListCommand implements Callable<Integer> {
     CharacterLibrary library = CharacterLibrary.locate();
     List<String> ids = library.ids();
     if (ids.isEmpty()) {
-      throw new InputException(library.folder().toAbsolutePath() + ": no character files (run from the "
-          + "project folder, or set SWIM2D_HOME)");
+      throw new InputException("no character files (looked in: " + library.describeFolders() + "; add a "
+          + "characters/ folder to the working directory, or set SWIM2D_HOME)");
     }
-    out.println("Characters (" + library.folder() + "):");
+    out.println("Characters, looked for in this order (the first file of an ID wins):");
+    for (CharacterLibrary.CharacterFolder f : library.folders()) {
+      out.println("  " + f.describe());
+    }
     for (String id : ids) {
       CharacterSpec c;
       try {
@@ -49,7 +54,7 @@ final class ListCommand implements Callable<Integer> {
         continue;
       }
       out.println();
-      out.println(id + "  (" + c.layout().size() + " parameters)  " + c.description());
+      out.println(id + "  (" + c.layout().size() + " parameters; " + origin(library, id) + ")  " + c.description());
       List<String[]> rows = new ArrayList<>();
       rows.add(new String[] {"experiment", "goal", "weights S/D/E/R", "seconds", "iterations", "description"});
       for (ExperimentSpec e : c.experiments()) {
@@ -65,6 +70,17 @@ final class ListCommand implements Callable<Integer> {
     }
     out.flush();
     return 0;
+  }
+
+  /** {@code built in}, or {@code working directory, overrides built in}. */
+  static String origin(CharacterLibrary library, String id) {
+    List<CharacterLibrary.CharacterFolder> in = library.foldersOf(id);
+    String first = in.get(0).origin();
+    if (in.size() == 1) {
+      return first;
+    }
+    return first + ", overrides " + String.join(", ", in.subList(1, in.size()).stream()
+        .map(CharacterLibrary.CharacterFolder::origin).toList());
   }
 
   static String goal(ExperimentSpec e) {

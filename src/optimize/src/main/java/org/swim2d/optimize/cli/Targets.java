@@ -17,7 +17,7 @@ import org.swim2d.control.spec.ExperimentSpec;
  * Turns the optimize command's words into character-experiment pairs.
  *
  * <p>The rule: the first word is a character; after it, a word that names a character (an ID in
- * {@code characters/} or a path to a {@code .json} file) starts a new group, unless the current character has an
+ * the character library or a path to a {@code .json} file) starts a new group, unless the current character has an
  * experiment of that name; every other word is an experiment of the current character. A group without
  * experiments runs the character's default one. So {@code paddle speed1 speed2 tadpole highIters} is
  * paddle/speed1, paddle/speed2 and tadpole/highIters, and {@code paddle tadpole} is both defaults.
@@ -79,7 +79,7 @@ final class Targets {
     if (word.endsWith(".json") && Files.isRegularFile(Paths.get(word))) {
       return true;
     }
-    return !word.contains("/") && Files.isRegularFile(library.folder().resolve(word + ".json"));
+    return library.contains(word);
   }
 
   /** A path given on the command line, checked to be a readable regular file. */

@@ -1,6 +1,5 @@
 package org.swim2d.optimize.run;
 
-import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -29,7 +28,7 @@ import org.swim2d.physics.WorldSettings;
  * experiment, the fluid, step rate and legacy switches), params.csv's comment lines, and the replay of the best
  * vector whose cost terms go into run.json.
  *
- * @param characterFile how the character was named: its ID when it lives in the characters folder, else a path
+ * @param characterFile how the character was named: its ID when it is the character library's file of that ID, else a path
  */
 public record RunRecord(CharacterSpec character, ExperimentSpec experiment, String characterFile,
     EpisodeSettings episode, SearchSettings search) {
@@ -39,9 +38,8 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
 
   /** The ID when {@code character} is the library's file of that ID, else the file's path. */
   public static String characterFile(CharacterSpec character, CharacterLibrary library) {
-    Path inLibrary = library.folder().resolve(character.id() + ".json").toAbsolutePath().normalize();
-    Path source = character.source().toAbsolutePath().normalize();
-    return source.equals(inLibrary) ? character.id() : source.toString();
+    return library.isLibraryFile(character) ? character.id()
+        : character.source().toAbsolutePath().normalize().toString();
   }
 
   /** run.json's subject. */

@@ -27,6 +27,15 @@ class ListAndHelpTest {
         r.out());
   }
 
+  @Test
+  void listSaysWhereEachCharacterCameFrom() {
+    String out = Cli.run("list").out();
+    // Surefire points -Dswim2d.root at the checkout; the jar (here: the class folder) has the same files built in.
+    assertTrue(out.startsWith("Characters, looked for in this order (the first file of an ID wins):\n"
+        + "  -Dswim2d.root (" + Cli.root().resolve("characters") + ")\n  built in ("), out);
+    assertTrue(out.contains("\ntadpole  (24 parameters; -Dswim2d.root, overrides built in)  The paper's tadpole"), out);
+  }
+
   @ParameterizedTest
   @ValueSource(strings = {"", "evaluate", "list"})
   void helpOnEveryCommand(String command) {
