@@ -19,6 +19,8 @@
     <module>src/gui</module>
     <module>src/bench</module>
     <module>src/report</module>
+    <!-- Last: the download (dist/swim2d-VERSION.zip) and the test that runs it outside the checkout. -->
+    <module>src/dist</module>
   </modules>
 
   <properties>
@@ -58,7 +60,7 @@
         <artifactId>jbox2d-library</artifactId>
         <version>${jbox2d.version}</version>
       </dependency>
-      <!-- Character files are JSON (issue 2); Jackson gives JSON paths and line numbers for error messages. -->
+      <!-- Character files are JSON (docs/formats.md); Jackson gives JSON paths and line numbers for error messages. -->
       <dependency>
         <groupId>com.fasterxml.jackson.core</groupId>
         <artifactId>jackson-databind</artifactId>
@@ -158,6 +160,21 @@
           <groupId>org.apache.maven.plugins</groupId>
           <artifactId>maven-enforcer-plugin</artifactId>
           <version>3.7.0</version>
+        </plugin>
+        <!-- The download archive (src/dist), with file modes for bin/ and CRLF for the .cmd launchers. -->
+        <plugin>
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-assembly-plugin</artifactId>
+          <version>3.8.0</version>
+        </plugin>
+        <!-- Tests that need the packaged archive run at integration-test (mvn verify). -->
+        <plugin>
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-failsafe-plugin</artifactId>
+          <version>3.6.1</version>
+          <configuration>
+            <trimStackTrace>false</trimStackTrace>
+          </configuration>
         </plugin>
       </plugins>
     </pluginManagement>

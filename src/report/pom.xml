@@ -11,7 +11,7 @@
   </parent>
   <artifactId>swim-report</artifactId>
   <name>swim-report</name>
-  <description>Reads run folders and evaluate JSON; writes docs/results.md and its figures (issue 5).</description>
+  <description>Reads run folders and evaluate JSON; writes docs/results.md and its figures (the reproduction of the paper).</description>
 
   <dependencies>
     <!-- The renderer of the window and the render command, for the snapshot strips and the GIF. -->

@@ -1,0 +1,215 @@
+package org.swim2d.dist;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.FileSystem;
+import java.nio.file.FileSystems;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.Paths;
+import java.nio.file.attribute.PosixFilePermission;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.swim2d.optimize.cli.SwimOptimize;
+
+/**
+ * The download as a user gets it: {@code dist/swim2d-VERSION.zip} unpacked into a temporary folder outside the
+ * checkout (file modes as the archive stores them), its launchers run from other folders and through a symlink,
+ * and the optimize jar copied alone. Runs at {@code integration-test}, after the archive is built; a missing
+ * archive fails the test.
+ */
+class DistributionIT {
+  private static final boolean WINDOWS = System.getProperty("os.name").startsWith("Windows");
+  private static final ObjectMapper JSON = new ObjectMapper();
+
+  @TempDir static Path tmp;
+  static Path checkout;
+  static Path unpacked;
+
+  /** What one launched process printed and returned. */
+  record Run(int status, String out, String err) {
+    @Override
+    public String toString() {
+      return "status " + status + "\n--- stdout\n" + out + "--- stderr\n" + err;
+    }
+  }
+
+  @BeforeAll
+  static void unpack() throws IOException {
+    checkout = Paths.get(System.getProperty("swim2d.root")).toAbsolutePath().normalize();
+    Path zip = Paths.get(System.getProperty("swim2d.zip"));
+    assertTrue(Files.isRegularFile(zip), zip + " was not built (mvn package builds it)");
+    assertFalse(tmp.toAbsolutePath().normalize().startsWith(checkout), tmp + " is inside the checkout");
+    Path into = Files.createDirectories(tmp.resolve("unpacked"));
+    try (FileSystem fs = FileSystems.newFileSystem(zip, Map.of("enablePosixFileAttributes", "true"));
+        Stream<Path> entries = Files.walk(fs.getPath("/"))) {
+      for (Path e : entries.toList()) {
+        Path to = into.resolve(e.toString().substring(1));
+        if (Files.isDirectory(e)) {
+          Files.createDirectories(to);
+        } else {
+          Files.copy(e, to);
+          if (!WINDOWS) {
+            Files.setPosixFilePermissions(to, Files.getPosixFilePermissions(e));
+          }
+        }
+      }
+    }
+    unpacked = into.resolve("swim2d-" + System.getProperty("swim2d.version"));
+  }
+
+  @Test
+  void theArchiveHoldsBothJarsTheDataTheDocsAndTheLaunchers() throws IOException {
+    for (String f : List.of("README.md", "lib/swim-optimize.jar", "lib/swim-gui.jar", "characters/tadpole.json",
+        "characters/parts/human-right.json", "params/tadpole.csv", "params/humanFlySwim.csv", "docs/optimizer.md",
+        "docs/original.md", "bin/swim-optimize", "bin/swim-gui", "bin/swim-optimize.cmd", "bin/swim-gui.cmd")) {
+      assertTrue(Files.isRegularFile(unpacked.resolve(f)), f + " in the archive");
+    }
+    if (!WINDOWS) {
+      for (String f : List.of("bin/swim-optimize", "bin/swim-gui")) {
+        assertTrue(Files.getPosixFilePermissions(unpacked.resolve(f)).containsAll(Set.of(
+            PosixFilePermission.OWNER_EXECUTE, PosixFilePermission.OTHERS_EXECUTE)), f + " is executable");
+      }
+    }
+    assertTrue(Files.readString(unpacked.resolve("bin/swim-gui.cmd")).contains("\r\n"), "CRLF in .cmd");
+    try (Stream<Path> s = Files.list(unpacked.resolve("characters"))) {
+      try (Stream<Path> c = Files.list(checkout.resolve("characters"))) {
+        assertEquals(c.map(p -> p.getFileName().toString()).sorted().toList(),
+            s.map(p -> p.getFileName().toString()).sorted().toList());
+      }
+    }
+  }
+
+  @Test
+  void listFromAnotherFolderThroughASymlink() throws Exception {
+    Run r = launch(work("list"), launcher("swim-optimize"), "list");
+    assertEquals(0, r.status(), r.toString());
+    String home = unpacked.toRealPath().resolve("characters").toString();
+    assertTrue(r.out().startsWith("Characters, looked for in this order (the first file of an ID wins):\n"
+        + "  SWIM2D_HOME (" + home + ")\n  built in (swim-optimize.jar)\n"), r.out());
+    for (String id : List.of("paddle", "tadpole", "humanFlyRefTraj", "humanFlySwim", "humanCrawlSwim", "fish")) {
+      assertTrue(r.out().contains("\n" + id + "  ("), id + " in\n" + r.out());
+    }
+    assertTrue(r.out().contains("\ntadpole  (24 parameters; SWIM2D_HOME, overrides built in)"), r.out());
+    assertTrue(r.out().contains("highIters"), r.out());
+  }
+
+  @Test
+  void aShortEvaluateGivesTheCheckoutsNumbersBitForBit() throws Exception {
+    String params = unpacked.resolve("params/tadpole.csv").toString();
+    Run r = launch(work("evaluate"), launcher("swim-optimize"), "evaluate", "tadpole", params, "--seconds", "3",
+        "--json");
+    assertEquals(0, r.status(), r.toString());
+    JsonNode got = JSON.readTree(r.out());
+    JsonNode expected = JSON.readTree(inProcess("evaluate", "tadpole", checkout.resolve("params/tadpole.csv")
+        .toString(), "--seconds", "3", "--json"));
+    assertEquals(3.0, got.get("seconds").asDouble());
+    assertTrue(got.get("final_x").asDouble() > 1, "the curated tadpole swims forward: " + got);
+    for (String k : List.of("cost", "mean_speed", "final_x", "final_y", "final_angle", "energy", "max_depth")) {
+      assertEquals(expected.get(k).asDouble(), got.get(k).asDouble(), 0.0, k);
+    }
+  }
+
+  @Test
+  void anUnknownCharacterIsOneLineWithTheValidIdsAndExitTwo() throws Exception {
+    Run r = launch(work("unknown"), launcher("swim-optimize"), "nosuchcreature");
+    assertEquals(2, r.status(), r.toString());
+    List<String> lines = r.err().lines().toList();
+    assertEquals(1, lines.size(), r.toString());
+    assertTrue(lines.get(0).startsWith("swim-optimize: unknown character 'nosuchcreature' (valid: fish, "), r.err());
+    assertTrue(lines.get(0).contains(" paddle, tadpole, "), r.err());
+  }
+
+  @Test
+  void theOptimizeJarCopiedAloneHasItsBuiltInCharacters() throws Exception {
+    Path alone = Files.createDirectories(tmp.resolve("alone"));
+    Path jar = Files.copy(unpacked.resolve("lib/swim-optimize.jar"), alone.resolve("swim-optimize.jar"));
+    String java = Paths.get(System.getProperty("java.home"), "bin", "java").toString();
+    Run list = launch(alone, List.of(java, "-jar", jar.toString()), "list");
+    assertEquals(0, list.status(), list.toString());
+    assertTrue(list.out().startsWith("Characters, looked for in this order (the first file of an ID wins):\n"
+        + "  built in (swim-optimize.jar)\n\n"), list.out());
+    assertTrue(list.out().contains("\ntadpole  (24 parameters; built in)"), list.out());
+
+    Run run = launch(alone, List.of(java, "-jar", jar.toString()), "tadpole", "lowIters", "--seed", "1", "--out",
+        "run", "--quiet");
+    assertEquals(0, run.status(), run.toString());
+    JsonNode info = JSON.readTree(alone.resolve("run/run.json").toFile());
+    assertEquals("tadpole", info.path("subject").path("characterFile").asText(), "named by its ID");
+  }
+
+  @Test
+  void theGuiLauncherRendersAGif() throws Exception {
+    Path dir = work("render");
+    Run r = launch(dir, launcher("swim-gui"), "render", "tadpole", unpacked.resolve("params/tadpole.csv").toString(),
+        "--out", "t.gif", "--seconds", "1");
+    assertEquals(0, r.status(), r.toString());
+    byte[] gif = Files.readAllBytes(dir.resolve("t.gif"));
+    assertTrue(gif.length > 1000 && new String(gif, 0, 6, StandardCharsets.US_ASCII).startsWith("GIF8"),
+        gif.length + " bytes");
+  }
+
+  /** A fresh folder outside the checkout and the distribution, to run a command in. */
+  private static Path work(String name) throws IOException {
+    return Files.createDirectories(tmp.resolve("work-" + name));
+  }
+
+  /** The launcher, reached through a symlink in another folder (POSIX), or the .cmd (Windows). */
+  private static List<String> launcher(String name) throws IOException {
+    if (WINDOWS) {
+      return List.of("cmd", "/c", unpacked.resolve("bin/" + name + ".cmd").toString());
+    }
+    Path links = Files.createDirectories(tmp.resolve("links"));
+    Path link = links.resolve(name);
+    if (!Files.exists(link, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+      Files.createSymbolicLink(link, unpacked.resolve("bin/" + name));
+    }
+    return List.of(link.toString());
+  }
+
+  private static Run launch(Path dir, List<String> command, String... args) throws Exception {
+    List<String> cmd = new ArrayList<>(command);
+    cmd.addAll(List.of(args));
+    ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile());
+    pb.environment().remove("SWIM2D_HOME");
+    pb.environment().put("JAVA_HOME", System.getProperty("java.home"));
+    pb.environment().put("JAVA_OPTS", "-Djava.awt.headless=true");
+    Path out = Files.createTempFile(tmp, "out", ".txt");
+    Path err = Files.createTempFile(tmp, "err", ".txt");
+    pb.redirectOutput(out.toFile()).redirectError(err.toFile());
+    Process p = pb.start();
+    if (!p.waitFor(5, TimeUnit.MINUTES)) {
+      p.destroyForcibly();
+      throw new AssertionError(cmd + " did not finish in 5 minutes");
+    }
+    return new Run(p.exitValue(), Files.readString(out), Files.readString(err));
+  }
+
+  /** The checkout's own command line, in this JVM. */
+  private static String inProcess(String... args) {
+    ByteArrayOutputStream out = new ByteArrayOutputStream();
+    ByteArrayOutputStream err = new ByteArrayOutputStream();
+    int status;
+    try (PrintStream o = new PrintStream(out, true, StandardCharsets.UTF_8);
+        PrintStream e = new PrintStream(err, true, StandardCharsets.UTF_8)) {
+      status = SwimOptimize.execute(o, e, args);
+    }
+    assertEquals(0, status, err.toString(StandardCharsets.UTF_8));
+    return out.toString(StandardCharsets.UTF_8);
+  }
+}
