@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Do the CMA-ES strategy constants explain the paddle speed gap of issue 5? Runs paddle speed1, speed2 and speed3
+# Do the CMA-ES strategy constants explain the reproduction's paddle speed gap (docs/results.md)? Runs paddle speed1,
+# speed2 and speed3
 # (200 generations each, as configured) for seeds 1..30 under both --strategy commons and --strategy original,
-# and prints per experiment and strategy: the median best cost over seeds 1..5 (the issue's bar), the median and
-# interquartile range over seeds 1..30, the original program's median over its 5 runs (facts section 13.2), and
+# and prints per experiment and strategy: the median best cost over seeds 1..5 (the reproduction's bar), the median and
+# interquartile range over seeds 1..30, the original program's median over its 5 runs (docs/original.md section 13.2), and
 # how many of the 30 seeds end below that median.
 #
 #   scripts/cma-strategies.sh                # builds if needed; about 5 minutes on 2 cores
@@ -75,7 +76,7 @@ for e in $EXPERIMENTS; do
   done
 done
 # The landscape near the start: the original found speed2 costs <= 672 within its first 66 evaluations in 2 of its
-# 5 runs (671.6 at #44, 662.6 at #66; facts 13.2). How often does a run here, by the same evaluation count?
+# 5 runs (671.6 at #44, 662.6 at #66; docs/original.md section 13.2). How often does a run here, by the same evaluation count?
 echo
 printf "%-14s %-9s %26s %26s\n" experiment strategy "best by eval 66 (min/med)" "runs <= 672 by eval 66"
 for s in $STRATEGIES; do

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the swimming humans of docs/human.md from scratch and checks the bar of issue 6.
+# Reproduces the swimming humans of docs/human.md from scratch and checks the bar a swimming human must meet.
 #
 #   scripts/human-swim.sh [character...] [--threads T] [--out DIR]
 #

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the paper (issue 5): every experiment of original-facts.md section 7 and the paper's comparisons,
+# Reproduces the paper (docs/results.md): every experiment of docs/original.md section 7 and the paper's comparisons,
 # seeds 1..5 each, one JVM per run (--threads 1) in a pool of `nproc` jobs; keeps the best run of each experiment
 # in params/, evaluates it and regenerates docs/results.md and docs/images/ with dist/swim-report.jar.
 #
@@ -23,7 +23,7 @@ if [[ -z "${SKIP_BUILD:-}" ]]; then
 fi
 
 # character experiment legacy; longest first so the pool ends together.
-# Facts section 7, then the comparisons of paper sections 4 and 7.3 (issue 5).
+# docs/original.md section 7, then the comparisons of paper sections 4 and 7.3.
 GROUPS_LIST="
 humanCrawl default -
 humanFly default -

@@ -7,7 +7,7 @@ import org.swim2d.physics.SwimWorld;
 
 /**
  * One simulated episode: a fresh world with one or more characters, stepped at a fixed dt in the original's
- * order of operations (facts section 1):
+ * order of operations (docs/original.md section 1):
  *
  * <ol>
  *   <li>fluid forces (buoyancy and drag) from the current state;

@@ -7,7 +7,7 @@ import java.util.Set;
 import java.util.stream.Collectors;
 
 /**
- * Switches that put back one defect of the original program each (facts section 0). All are off by default:
+ * Switches that put back one defect of the original program each (docs/original.md section 0). All are off by default:
  * swim2d follows the paper's equations. {@code --legacy pd-sign,reaction-torque} or {@code --legacy all} turns
  * them on, so the original's behaviour can be run and each correction measured.
  *
@@ -45,7 +45,7 @@ public enum Legacy {
     this.description = description;
   }
 
-  /** The number of the correction in original-facts.md section 0 that this switch undoes. */
+  /** The number of the correction in docs/original.md section 0 that this switch undoes. */
   public int correction() {
     return correction;
   }

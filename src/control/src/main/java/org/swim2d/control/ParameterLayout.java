@@ -8,7 +8,7 @@ import java.util.Objects;
  * so parameter files and plots can say what each number is.
  *
  * <p>{@code originalUnusedSlots} are the indices, in the original program's longer vector, of slots that had no
- * effect and were dropped (facts section 0, correction 10: every third slot of the ref-trajectory human).
+ * effect and were dropped (docs/original.md section 0, correction 10: every third slot of the ref-trajectory human).
  * A file in the original format with {@code size() + originalUnusedSlots().size()} values is read by skipping
  * those indices.
  *

@@ -3,7 +3,8 @@ package org.swim2d.control;
 import java.util.List;
 
 /**
- * Eq. 6: {@code q_r(Phi) = sum_k c_k Phi^k} (the paper's printed "c_2 c_n Phi^2" is a typo, facts section 4.4).
+ * Eq. 6: {@code q_r(Phi) = sum_k c_k Phi^k} (the paper's printed "c_2 c_n Phi^2" is a typo, docs/original.md
+ * section 4.4).
  *
  * @param coefficients c_0, c_1, ..., c_n
  */

@@ -9,7 +9,7 @@ package org.swim2d.control;
  * @param phase phi, rad
  */
 public record SineTerm(double amplitude, double period, double phase) {
-  /** The original's floor on periods and standard deviations (facts section 4). */
+  /** The original's floor on periods and standard deviations (docs/original.md section 4). */
   public static final double MIN_PERIOD = 1e-5;
 
   public SineTerm {

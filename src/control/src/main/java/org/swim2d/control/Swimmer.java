@@ -19,7 +19,7 @@ import org.swim2d.physics.SwimWorld;
 /**
  * A character built into a world: its bodies, joints and one {@link JointDrive} per controller, made from a
  * {@link CharacterSpec} and a parameter vector. {@link #actuate} is step 2 of the original's order of operations
- * (facts section 1) and allocates nothing.
+ * (docs/original.md section 1) and allocates nothing.
  */
 public final class Swimmer {
   private final CharacterSpec spec;
@@ -58,7 +58,7 @@ public final class Swimmer {
 
   /**
    * Builds {@code spec} into {@code world} driven by {@code params}, placed so that the root body's origin sits
-   * at {@code (x, surface)} (facts section 1: the root centre exactly on the water line).
+   * at {@code (x, surface)} (docs/original.md section 1: the root centre exactly on the water line).
    */
   public static Swimmer build(SwimWorld world, CharacterSpec character, double[] params, Set<Legacy> legacy,
       double x) {

@@ -24,7 +24,8 @@ class BasisFunctionsTest {
 
   @Test
   void gaussianMotorAtTheCmaStartVectorPeaksNearFortyNewtonMetres() {
-    // Facts section 5: paddle at all 0.05 -> T = mu = sigma = 0.25 s, w = 0.05: each Gaussian peaks at ~40 N·m.
+    // docs/original.md section 5: paddle at all 0.05 -> T = mu = sigma = 0.25 s, w = 0.05: each Gaussian peaks
+    // at ~40 N·m.
     var g = new GaussianTorqueMotor.Gaussian(0.05, 0.25, 0.25);
     assertEquals(39.89, new GaussianTorqueMotor(0.25, List.of(g), 500, true).torque(0.25), 0.01);
     var m = new GaussianTorqueMotor(0.25, List.of(g, g), 500, true);

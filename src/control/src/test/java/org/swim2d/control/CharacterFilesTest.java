@@ -14,7 +14,7 @@ import org.swim2d.control.spec.BodySpec;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.JointSpec;
 
-/** The shipped characters match the original's (facts sections 3 and 5) through the one generic loader. */
+/** The shipped characters match the original's (docs/original.md sections 3 and 5) through the one generic loader. */
 class CharacterFilesTest {
 
   @Test

@@ -46,7 +46,8 @@ class CharacterLibraryTest {
   void anEarlierFolderOverridesAndAddsAndIncludesFallThroughToTheBuiltInParts() throws IOException {
     Path mine = Files.createDirectories(dir.resolve("characters"));
     String tadpole = Files.readString(TestCharacters.root().resolve("characters/tadpole.json"));
-    Files.writeString(mine.resolve("tadpole.json"), tadpole.replaceFirst("\"description\": \"", "\"description\": \"MINE "));
+    Files.writeString(mine.resolve("tadpole.json"),
+        tadpole.replaceFirst("\"description\": \"", "\"description\": \"MINE "));
     // A new human beside no parts/ folder: its includes come from the built-in characters.
     String fly = Files.readString(TestCharacters.root().resolve("characters/humanFlyRefTraj.json"));
     Files.writeString(mine.resolve("myHuman.json"), fly.replace("\"id\": \"humanFlyRefTraj\"", "\"id\": \"myHuman\""));
@@ -55,7 +56,8 @@ class CharacterLibraryTest {
     assertTrue(lib.ids().contains("myHuman") && lib.ids().contains("paddle"), lib.ids().toString());
     assertEquals(List.of("working directory", CharacterLibrary.BUILT_IN),
         lib.foldersOf("tadpole").stream().map(CharacterFolder::origin).toList());
-    assertEquals(List.of(CharacterLibrary.BUILT_IN), lib.foldersOf("paddle").stream().map(CharacterFolder::origin).toList());
+    assertEquals(List.of(CharacterLibrary.BUILT_IN),
+        lib.foldersOf("paddle").stream().map(CharacterFolder::origin).toList());
     assertTrue(lib.load("tadpole").description().startsWith("MINE "), "the working directory's file wins");
     assertEquals(mine.resolve("tadpole.json"), lib.file("tadpole"));
 

@@ -12,7 +12,7 @@ import org.swim2d.control.spec.CharacterSpec;
 
 /**
  * The characters driven by the CMA-ES start vector (every coordinate 0.05) behave as the original's do
- * (facts section 13.2, "Reference point"), and episodes are bit-reproducible, also in parallel.
+ * (docs/original.md section 13.2, "Reference point"), and episodes are bit-reproducible, also in parallel.
  */
 class EpisodeSanityTest {
 

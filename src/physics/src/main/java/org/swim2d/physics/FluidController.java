@@ -15,7 +15,7 @@ import org.jbox2d.dynamics.Fixture;
 
 /**
  * Applies the fluid's forces to the registered bodies, fixture by fixture, from their current state (step 1 of
- * the original's order of operations; original-facts section 2):
+ * the original's order of operations; docs/original.md section 2):
  * <ul>
  *   <li>buoyancy (eq. 1): {@code rho C_b A_sub |g|} straight up at the submerged centroid;</li>
  *   <li>drag (eq. 2): at both ends of each submerged leading edge, weight 1/2 each,

@@ -9,7 +9,7 @@ import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
 
 /**
- * A JBox2D world with the fluid and a fixed-step clock, stepped in the original's order (original-facts
+ * A JBox2D world with the fluid and a fixed-step clock, stepped in the original's order (docs/original.md
  * section 1): {@link #applyFluidForces()}, then the controllers' torques (done by the caller), then
  * {@link #stepWorld()}, which also clears the forces.
  *

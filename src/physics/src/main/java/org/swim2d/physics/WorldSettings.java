@@ -1,7 +1,7 @@
 package org.swim2d.physics;
 
 /**
- * How the JBox2D world is stepped; the defaults are the original's (original-facts section 1): 60 Hz, 8 velocity
+ * How the JBox2D world is stepped; the defaults are the original's (docs/original.md section 1): 60 Hz, 8 velocity
  * and 3 position iterations, warm starting, continuous collision and sleeping on, gravity (0, -10).
  *
  * @param hz                 steps per simulated second, > 0 (dt = 1 / hz)

@@ -23,7 +23,7 @@ public final class Claims {
     }
   }
 
-  /** The original's median costs of paddle speed1..3 over its 5 runs (facts 13.2). */
+  /** The original's median costs of paddle speed1..3 over its 5 runs (docs/original.md section 13.2). */
   public static final double[] ORIGINAL_SPEED_MEDIANS = {265.9, 663.3, 1558.3};
 
   private final Map<String, RunGroup> groups;
@@ -32,7 +32,7 @@ public final class Claims {
     this.groups = groups;
   }
 
-  /** Every claim, in the order of issue 5. */
+  /** Every claim of the reproduction, in the paper's order. */
   public List<Claim> all() {
     List<Claim> c = new ArrayList<>();
     c.add(tadpoleGoal());
@@ -45,7 +45,7 @@ public final class Claims {
     return c;
   }
 
-  /** Paper 7.2 / issue 5: after 50 iterations the tadpole ends within 0.01 m of 5 m in at least 4 of 5 seeds. */
+  /** Paper 7.2: after 50 iterations the tadpole ends within 0.01 m of 5 m in at least 4 of 5 seeds. */
   public Claim tadpoleGoal() {
     String claim = "tadpole after 50 iterations (highIters) ends within 0.01 m of the 5 m goal in >= 4 of 5 seeds";
     Optional<RunGroup> g = group("tadpole_highIters");
@@ -66,7 +66,7 @@ public final class Claims {
         + g.get().summary(Evaluation::meanSpeed).text() + " m/s)");
   }
 
-  /** Issue 5: the median cost of paddle speedK over seeds 1..5 is below the original's median. */
+  /** The reproduction's claim: the median cost of paddle speedK over seeds 1..5 is below the original's median. */
   public Claim paddleSpeed(int k) {
     double orig = ORIGINAL_SPEED_MEDIANS[k - 1];
     String claim = "paddle speed" + k + ": median cost over the seeds below the original's median "

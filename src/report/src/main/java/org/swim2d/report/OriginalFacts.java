@@ -11,7 +11,7 @@ import java.util.Map;
 import java.util.Optional;
 
 /**
- * What the paper says and what the original program achieves per experiment, from original-facts.md section 13
+ * What the paper says and what the original program achieves per experiment, from docs/original.md section 13
  * (the resource {@code original.tsv}, one line per experiment key).
  */
 public final class OriginalFacts {

@@ -14,14 +14,14 @@ import java.util.Optional;
  * runs; sentences from the {@link Commentary}.
  */
 public final class ResultsDocument {
-  /** Facts section 7, in the paper's order. */
+  /** The original's experiments (docs/original.md section 7), in the paper's order. */
   public static final List<String> PAPER_EXPERIMENTS = List.of("paddle_speed1", "paddle_speed2", "paddle_speed3",
       "paddle_energy1", "paddle_energy2", "paddle_energy3", "paddle_orientation1", "paddle_orientation2",
       "paddle_orientation3", "paddle_default", "tadpole_lowIters", "tadpole_medIters", "tadpole_highIters",
       "tadpole_default", "humanFlyRefTraj_default", "humanCrawlRefTraj_default", "humanFly_default",
       "humanCrawl_default");
 
-  /** The comparisons of issue 5, each against its base. */
+  /** The paper's comparisons (its sections 4 and 7.3), each against its base. */
   public static final List<String> COMPARISONS = List.of("tadpoleGaussMotor_default", "tadpoleSineMotor_default",
       "humanFlyTimePhase_default", "humanFlyRefTraj_default.legacy-reaction-torque",
       "humanFlyTimePhase_default.legacy-reaction-torque", "humanFlyPolyTraj_default");
@@ -57,7 +57,8 @@ public final class ResultsDocument {
         .append(in.runs()).append("` (do not edit by hand: the sentences come from `docs/data/commentary.md`, ")
         .append("the corrections table from `docs/data/corrections.csv`, written by `scripts/corrections.sh`). ")
         .append("Every experiment ran with seeds 1..5, one restart each, the experiment's own settings; each seed's ")
-        .append("best vector was replayed with `evaluate --json`. \"Original\" is original-facts.md section 13: ")
+        .append("best vector was replayed with `evaluate --json`. \"Original\" is [original.md, section 13]"
+        + "(original.md#13-what-the-original-achieves): ")
         .append("fresh runs of the unmodified 2011 program where they exist, else its shipped parameter file ")
         .append("replayed. Energy is the sum over steps and joints of |tau| (correction 8; the original's PD ")
         .append("characters summed signed torques, marked \"signed sum\").\n\n");
@@ -72,7 +73,8 @@ public final class ResultsDocument {
     b.append('\n');
     section(b, "claims");
 
-    b.append("## Experiments of facts section 7\n\n");
+    b.append("## The original's experiments\n\n");
+    b.append("As the original ran them ([original.md, section 7](original.md#7-experiments)).\n\n");
     for (String key : PAPER_EXPERIMENTS) {
       experiment(b, key, in);
     }

@@ -505,7 +505,8 @@ public final class CharacterLoader {
   }
 
   private static ExperimentSpec experiment(JsonNodes e) {
-    double w1 = 10, w2 = 0, w3 = 1, w4 = 1, w5 = 0; // the original fitness function's defaults (facts section 6)
+    // the original fitness function's defaults (docs/original.md section 6)
+    double w1 = 10, w2 = 0, w3 = 1, w4 = 1, w5 = 0;
     if (e.has("weights")) {
       JsonNodes w = e.get("weights").requireObject(WEIGHTS);
       w1 = w.nonNegative("speed", 0);

@@ -3,8 +3,8 @@ package org.swim2d.control.spec;
 import java.util.List;
 
 /**
- * A named optimization setting of a character (facts section 7): the cost of paper eq. 9 and the CMA-ES budget,
- * plus the optional depth term, settling time and fluid variants that go beyond the paper.
+ * A named optimization setting of a character (docs/original.md section 7): the cost of paper eq. 9 and the
+ * CMA-ES budget, plus the optional depth term, settling time and fluid variants that go beyond the paper.
  *
  * @param name e.g. {@code speed1}; {@code default} is the one run when none is named
  * @param seconds episode length, s

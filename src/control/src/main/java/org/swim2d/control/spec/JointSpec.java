@@ -2,7 +2,7 @@ package org.swim2d.control.spec;
 
 /**
  * A revolute joint. Its angle q is the child's rotation relative to the parent, measured from the build pose
- * (JBox2D 2.2.1.1's convention, facts correction 11).
+ * (JBox2D 2.2.1.1's convention, docs/original.md section 0, correction 11).
  *
  * @param name unique within the character
  * @param parent body A

@@ -1,7 +1,7 @@
 package org.swim2d.control.spec;
 
 /**
- * How one raw CMA-ES coordinate x becomes a controller parameter (facts section 5):
+ * How one raw CMA-ES coordinate x becomes a controller parameter (docs/original.md section 5):
  * {@code value = max(offset + scale * (abs ? |x| : x), floor)}, or a fixed value that is not optimized.
  * Examples: the paddle's period {@code 5|x|}, the tadpole's periods {@code 0.2 + |x|}, the human's fixed period 1.
  *

@@ -1,7 +1,7 @@
 package org.swim2d.gui.scene;
 
 /**
- * Where a scene's camera starts (facts section 10): centre in world metres and scale in pixels per metre.
+ * Where a scene's camera starts (docs/original.md section 10): centre in world metres and scale in pixels per metre.
  *
  * @param x world x of the view centre, m
  * @param y world y of the view centre, m

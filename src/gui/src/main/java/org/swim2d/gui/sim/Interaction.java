@@ -17,8 +17,8 @@ import org.jbox2d.dynamics.joints.MouseJoint;
 import org.jbox2d.dynamics.joints.MouseJointDef;
 
 /**
- * What the user's hands do to a world, as in the JBox2D testbed (facts section 10): grab a body with a mouse joint,
- * launch bombs, toggle a body between dynamic and static. Bombs feel no fluid and hit no character.
+ * What the user's hands do to a world, as in the JBox2D testbed (docs/original.md section 10): grab a body with a
+ * mouse joint, launch bombs, toggle a body between dynamic and static. Bombs feel no fluid and hit no character.
  */
 public final class Interaction {
   /** Bomb radius, m, and areal density, kg/m^2 (the original's). */

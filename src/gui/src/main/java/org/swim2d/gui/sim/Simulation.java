@@ -123,7 +123,7 @@ public final class Simulation {
     return scene.parts().isEmpty() ? 1 : Math.max(1, scene.parts().get(0).experiment().fluidVariants().size());
   }
 
-  /** Changes the fluid from the next step on (facts section 10: the controller re-reads it every step). */
+  /** Changes the fluid from the next step on (docs/original.md section 10: the controller re-reads it every step). */
   public void setFluid(FluidParams fluid) {
     if (!fluid.equals(settings.fluid())) {
       settings = settings.withFluid(fluid);

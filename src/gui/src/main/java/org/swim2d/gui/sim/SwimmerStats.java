@@ -3,7 +3,7 @@ package org.swim2d.gui.sim;
 import java.awt.Color;
 
 /**
- * What the HUD and the stats text show of one character (facts section 11, with the corrected samples).
+ * What the HUD and the stats text show of one character (docs/original.md section 11, with the corrected samples).
  *
  * @param name the character's id (and experiment)
  * @param color its scene colour

@@ -10,7 +10,7 @@ import org.swim2d.physics.WorldSettings;
 import picocli.CommandLine.Option;
 
 /**
- * The options every command that runs episodes shares (design.md): the fluid, the world's step rate and the
+ * The options every command that runs episodes shares (docs/optimizer.md): the fluid, the world's step rate and the
  * legacy switches. Unset options keep the defaults of {@link EpisodeSettings#defaults()}; each set option is one
  * {@code with} call, checked here so the message names the option.
  */

@@ -159,7 +159,10 @@ final class Optimization {
     return new Optimization(c, List.of(job), 1);
   }
 
-  /** An experiment's search settings, as the original ran it (facts section 8) unless the file says otherwise. */
+  /**
+   * An experiment's search settings, as the original ran it (docs/original.md section 8) unless the file says
+   * otherwise.
+   */
   static SearchSettings experimentSettings(ExperimentSpec e) {
     return SearchSettings.original(e.iterations(), e.stopCost()).withPopulation(e.population())
         .withSigma(e.sigma()).withInitialValue(e.initialValue());

@@ -23,8 +23,8 @@ import picocli.CommandLine;
 
 /**
  * {@code swim-optimize}: optimizes swimmers with CMA-ES ({@code <character> [<experiment>...]}), replays parameter
- * files ({@code evaluate}) and lists what exists ({@code list}). The command line is the contract of
- * design.md; docs/optimizer.md explains it with examples.
+ * files ({@code evaluate}) and lists what exists ({@code list}). The command line is a contract scripts rely
+ * on; docs/optimizer.md explains it with examples.
  *
  * <p>Exit status: 0 success, 1 internal error (one line; the stack trace with {@code --debug} or
  * {@code SWIM2D_DEBUG=1}), 2 bad input (one line on stderr, nothing written), 130 interrupted (the best so far is

@@ -9,7 +9,7 @@ import org.swim2d.control.Swimmer;
 import org.swim2d.control.spec.ExperimentSpec;
 
 /**
- * Paper eq. 9 as the original sums it (facts section 6): after every world step
+ * Paper eq. 9 as the original sums it (docs/original.md section 6): after every world step
  *
  * <ul>
  *   <li>speed: {@code w1 |v_x - v_goal|} of the root body (a sum over steps, not a time integral);

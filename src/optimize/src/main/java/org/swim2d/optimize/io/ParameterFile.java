@@ -35,7 +35,7 @@ import org.swim2d.control.ParameterLayout;
  *
  * Values are written with {@link Double#toString}, which reads back bit for bit; the file holds nothing that
  * varies between identical runs (times go to run.json). Reading also accepts the original program's format
- * (facts section 9: one value a line, each followed by a comma, no header), including a file of the
+ * (docs/original.md section 9: one value a line, each followed by a comma, no header), including a file of the
  * original's longer vector, whose unused slots ({@link ParameterLayout#originalUnusedSlots()}) are dropped.
  *
  * <p>Every problem with a file is an {@link InputException} naming the file and, where there is one, the

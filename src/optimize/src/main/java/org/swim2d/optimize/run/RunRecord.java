@@ -28,7 +28,8 @@ import org.swim2d.physics.WorldSettings;
  * experiment, the fluid, step rate and legacy switches), params.csv's comment lines, and the replay of the best
  * vector whose cost terms go into run.json.
  *
- * @param characterFile how the character was named: its ID when it is the character library's file of that ID, else a path
+ * @param characterFile how the character was named: its ID when it is the character library's file of that ID,
+ *     else a path
  */
 public record RunRecord(CharacterSpec character, ExperimentSpec experiment, String characterFile,
     EpisodeSettings episode, SearchSettings search) {

@@ -90,7 +90,7 @@ final class RestartRun {
   }
 
   /**
-   * The original's loop around {@link SeparableCma} (facts section 8): sample, evaluate, update, until the
+   * The original's loop around {@link SeparableCma} (docs/original.md section 8): sample, evaluate, update, until the
    * generation cap, the stop cost or one of 0.99.40's own tests; then the final mean is evaluated once and
    * competes for best-ever. The initial guess is not evaluated, so generation g covers evaluations
    * (g-1)·λ + 1 .. g·λ, and the last one also the mean.

@@ -8,7 +8,7 @@ import java.util.Objects;
  * Everything that decides the outcome of a {@link CmaesSearch}: the same settings and objective give the same
  * result bit for bit, whatever {@code threads} is.
  *
- * <p>{@link #original(int, double)} gives the original program's choices (facts section 8): start 0.05 in
+ * <p>{@link #original(int, double)} gives the original program's choices (docs/original.md section 8): start 0.05 in
  * every coordinate, sigma 0.2, population 4 + floor(3 ln n), diagonal covariance for the whole run.
  *
  * @param iterations generation cap of each restart (Commons Math's {@code maxIterations}; it also enters the

@@ -6,9 +6,10 @@ import java.util.Objects;
 
 /**
  * The strategy parameters of separable CMA-ES as Hansen's Java CMA-ES 0.99.40 sets them by default
- * ({@code cma.CMAParameters.supplementRemainders}), which is what the original program ran with (facts section
- * 8). Written from the published formulas, not from that source; "tutorial" is Hansen, The CMA Evolution
- * Strategy: A Tutorial (arXiv:1604.00772), whose current defaults differ in weights, c_c, c_1 and c_mu.
+ * ({@code cma.CMAParameters.supplementRemainders}), which is what the original program ran with
+ * (docs/original.md section 8). Written from the published formulas, not from that source; "tutorial" is Hansen,
+ * The CMA Evolution Strategy: A Tutorial (arXiv:1604.00772), whose current defaults differ in weights, c_c, c_1
+ * and c_mu.
  *
  * <p>For n = 7 and λ = 9 (the paddle): μ = 4, μ_eff = 2.84 (the original printed "(4,9)-CMA-ES(mu_eff=2.8)"),
  * c_σ = 0.377, d_σ = 1.342 with a 200-generation cap, c_c = 0.364, c_cov = 0.0461, c_cov,sep = 0.131.

@@ -13,7 +13,7 @@ import org.junit.jupiter.params.provider.CsvSource;
 
 /**
  * The six parameter files the original program shipped, replayed with every correction switched back off
- * ({@code --legacy all}) and with none, beside what the original measured (original-facts.md 13.3).
+ * ({@code --legacy all}) and with none, beside what the original measured (docs/original.md section 13.3).
  *
  * <p>The golden numbers are what this engine gives now (JBox2D 2.2.1.1 is not the original's engine, so equality
  * with the original is not expected; docs/optimizer.md explains the differences). They change only on purpose.
@@ -46,7 +46,7 @@ class OriginalParamsTest {
 
   @AfterAll
   static void print() {
-    System.out.println("| file | evaluated as | original cost (facts 13.3) | --legacy all: cost | final x | "
+    System.out.println("| file | evaluated as | original cost (original.md 13.3) | --legacy all: cost | final x | "
         + "corrected: cost | final x |");
     TABLE.forEach(System.out::println);
   }

@@ -47,7 +47,7 @@ class RegressionTest {
     "tadpole_highIters.csv, tadpole, highIters, 0.0005879402160644531, 5.0005879402160645",
     "tadpole_lowIters.csv, tadpole, lowIters, 4.264817178249359, 0.7351828217506409",
     "tadpole_medIters.csv, tadpole, medIters, 1.9618189334869385, 3.0381810665130615",
-    // the swimming humans of issue 6 (scripts/human-swim.sh, docs/human.md): robust costs over four fluids
+    // the swimming humans (scripts/human-swim.sh, docs/human.md): robust costs over four fluids
     "humanFlySwim.csv, humanFlySwim, default, 227.28161716245467, 7.514127731323242",
     "humanCrawlSwim.csv, humanCrawlSwim, default, 422.61658920082675, 8.893110275268555"
   })

@@ -59,7 +59,8 @@ class SeparableCmaTest {
 
   @Test
   void muEffOfTheOtherCharactersMatchesTheOriginalsHelloLines() {
-    // "(6,13)-CMA-ES(mu_eff=4.0)" for n = 24 and "(7,14)-CMA-ES(mu_eff=4.5)" for n = 35 (facts 13.2).
+    // "(6,13)-CMA-ES(mu_eff=4.0)" for n = 24 and "(7,14)-CMA-ES(mu_eff=4.5)" for n = 35 (docs/original.md
+    // section 13.2).
     SeparableCmaParameters tadpole = SeparableCmaParameters.of(24, SearchSettings.defaultPopulation(24), 300);
     assertEquals(13, tadpole.lambda());
     assertEquals(6, tadpole.mu());
@@ -181,7 +182,8 @@ class SeparableCmaTest {
   @Test
   void aFlatCostKicksSigmaUpUntilTolUpXAsInTheOriginalsHumanFlyRuns() {
     // humanFly: n = 35, lambda 14, cap 300, constant cost. The original ran 24 generations (23 "flat fitness"
-    // warnings) and stopped on TolUpX (facts 13.2); each generation multiplies sigma by exp(0.2 + c_s/d_s).
+    // warnings) and stopped on TolUpX (docs/original.md section 13.2); each generation multiplies sigma by
+    // exp(0.2 + c_s/d_s).
     HistoryRecorder history = new HistoryRecorder();
     SearchSettings s = BASE.withIterations(300);
     RestartResult r = new CmaesSearch(s, 35).run(x -> 629.33, history, new Cancellation(), List.of())
