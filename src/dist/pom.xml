@@ -11,11 +11,12 @@
   </parent>
   <artifactId>swim2d-dist</artifactId>
   <name>swim2d-dist</name>
-  <description>The download: dist/swim2d-VERSION.zip with both jars, characters/, params/, the docs and bin/
+  <description>The download: dist/swim2d-VERSION.zip (and .tar.gz) with both jars, characters/, params/, the docs and bin/
     launchers, and the integration test that unpacks it outside the checkout and runs it.</description>
 
   <properties>
     <swim2d.zip>${swim2d.root}/dist/swim2d-${project.version}.zip</swim2d.zip>
+    <swim2d.tgz>${swim2d.root}/dist/swim2d-${project.version}.tar.gz</swim2d.tgz>
   </properties>
 
   <dependencies>
@@ -103,6 +104,7 @@
           <systemPropertyVariables>
             <swim2d.root>${swim2d.root}</swim2d.root>
             <swim2d.zip>${swim2d.zip}</swim2d.zip>
+            <swim2d.tgz>${swim2d.tgz}</swim2d.tgz>
             <swim2d.version>${project.version}</swim2d.version>
             <java.awt.headless>true</java.awt.headless>
           </systemPropertyVariables>

@@ -1,10 +1,11 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- dist/swim2d-VERSION.zip: unpack anywhere, run bin/swim-optimize or bin/swim-gui from any folder. -->
+<!-- dist/swim2d-VERSION.zip and .tar.gz, the same files: unpack anywhere, run bin/swim-optimize or bin/swim-gui
+     from any folder. -->
 <assembly xmlns="http://maven.apache.org/ASSEMBLY/2.2.0"
           xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
           xsi:schemaLocation="http://maven.apache.org/ASSEMBLY/2.2.0 https://maven.apache.org/xsd/assembly-2.2.0.xsd">
   <id>dist</id>
-  <formats><format>zip</format></formats>
+  <formats><format>zip</format><format>tar.gz</format></formats>
   <includeBaseDirectory>true</includeBaseDirectory>
   <baseDirectory>swim2d-${project.version}</baseDirectory>
   <files>

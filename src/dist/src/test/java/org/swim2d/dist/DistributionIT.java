@@ -30,7 +30,7 @@ import org.swim2d.optimize.cli.SwimOptimize;
 /**
  * The download as a user gets it: {@code dist/swim2d-VERSION.zip} unpacked into a temporary folder outside the
  * checkout (file modes as the archive stores them), its launchers run from other folders and through a symlink,
- * and the optimize jar copied alone. Runs at {@code integration-test}, after the archive is built; a missing
+ * the optimize jar copied alone, and the {@code .tar.gz} of the same files unpacked by {@code tar}. Runs at {@code integration-test}, after the archive is built; a missing
  * archive fails the test.
  */
 class DistributionIT {
@@ -133,6 +133,29 @@ class DistributionIT {
     assertEquals(1, lines.size(), r.toString());
     assertTrue(lines.get(0).startsWith("swim-optimize: unknown character 'nosuchcreature' (valid: fish, "), r.err());
     assertTrue(lines.get(0).contains(" paddle, tadpole, "), r.err());
+  }
+
+  @Test
+  void theTarballHasTheSameFilesAndRunsAfterAPlainTarX() throws Exception {
+    Path tgz = Paths.get(System.getProperty("swim2d.tgz"));
+    assertTrue(Files.isRegularFile(tgz), tgz + " was not built (mvn package builds it)");
+    if (WINDOWS) {
+      return; // the zip and the .cmd launchers are the Windows download, tested above
+    }
+    Path into = Files.createDirectories(tmp.resolve("untarred"));
+    Run x = launch(into, List.of("tar", "-xzf", tgz.toString()));
+    assertEquals(0, x.status(), x.toString());
+    Path home = into.resolve(unpacked.getFileName());
+    assertEquals(files(unpacked), files(home));
+    Run r = launch(work("tar"), List.of(home.resolve("bin/swim-optimize").toString()), "list");
+    assertEquals(0, r.status(), r.toString());
+    assertTrue(r.out().contains("\ntadpole  (24 parameters; SWIM2D_HOME, overrides built in)"), r.out());
+  }
+
+  private static List<String> files(Path root) throws IOException {
+    try (Stream<Path> s = Files.walk(root)) {
+      return s.filter(Files::isRegularFile).map(p -> root.relativize(p).toString()).sorted().toList();
+    }
   }
 
   @Test
