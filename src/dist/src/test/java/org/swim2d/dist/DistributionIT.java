@@ -223,16 +223,11 @@ class DistributionIT {
     return new Run(p.exitValue(), Files.readString(out), Files.readString(err));
   }
 
-  /** The checkout's own command line, in this JVM. */
+  /** What the checkout's own command line prints, run in this JVM on the module's class path. */
   private static String inProcess(String... args) {
     ByteArrayOutputStream out = new ByteArrayOutputStream();
-    ByteArrayOutputStream err = new ByteArrayOutputStream();
-    int status;
-    try (PrintStream o = new PrintStream(out, true, StandardCharsets.UTF_8);
-        PrintStream e = new PrintStream(err, true, StandardCharsets.UTF_8)) {
-      status = SwimOptimize.execute(o, e, args);
-    }
-    assertEquals(0, status, err.toString(StandardCharsets.UTF_8));
+    PrintStream stdout = new PrintStream(out, true, StandardCharsets.UTF_8);
+    assertEquals(0, SwimOptimize.execute(stdout, System.err, args), String.join(" ", args));
     return out.toString(StandardCharsets.UTF_8);
   }
 }
