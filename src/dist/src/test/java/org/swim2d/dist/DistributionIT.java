@@ -159,7 +159,7 @@ class DistributionIT {
   }
 
   @Test
-  void theOptimizeJarCopiedAloneHasItsBuiltInCharacters() throws Exception {
+  void theJarsCopiedAloneHaveTheirBuiltInCharacters() throws Exception {
     Path alone = Files.createDirectories(tmp.resolve("alone"));
     Path jar = Files.copy(unpacked.resolve("lib/swim-optimize.jar"), alone.resolve("swim-optimize.jar"));
     String java = Paths.get(System.getProperty("java.home"), "bin", "java").toString();
@@ -174,6 +174,12 @@ class DistributionIT {
     assertEquals(0, run.status(), run.toString());
     JsonNode info = JSON.readTree(alone.resolve("run/run.json").toFile());
     assertEquals("tadpole", info.path("subject").path("characterFile").asText(), "named by its ID");
+
+    Path gui = Files.copy(unpacked.resolve("lib/swim-gui.jar"), alone.resolve("swim-gui.jar"));
+    Run render = launch(alone, List.of(java, "-Djava.awt.headless=true", "-jar", gui.toString()), "render",
+        "humanFlySwim", unpacked.resolve("params/humanFlySwim.csv").toString(), "--out", "h.png", "--seconds", "1");
+    assertEquals(0, render.status(), render.toString());
+    assertTrue(Files.size(alone.resolve("h.png")) > 1000, "a picture of the built-in humanFlySwim (parts included)");
   }
 
   @Test
