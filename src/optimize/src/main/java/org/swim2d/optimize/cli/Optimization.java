@@ -173,7 +173,7 @@ final class Optimization {
   }
 
   /**
-   * An experiment's search settings, as the original ran it (docs/original.md, "CMA-ES as it ran") unless the
+   * An experiment's search settings, as the original ran it (docs/original.md section 8) unless the
    * file says otherwise.
    */
   static SearchSettings experimentSettings(ExperimentSpec e) {

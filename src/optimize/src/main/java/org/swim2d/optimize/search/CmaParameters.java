@@ -6,7 +6,7 @@ import java.util.Objects;
 
 /**
  * The strategy parameters of Hansen's Java CMA-ES 0.99.40 with its defaults ({@code CMAParameters
- * .supplementRemainders}), which the original program ran with (docs/original.md, "CMA-ES as it ran"), computed
+ * .supplementRemainders}), which the original program ran with (docs/original.md section 8), computed
  * with the same floating-point expressions so they equal the library's to the last bit (the three reference
  * traces in the test resources print them). "Tutorial" is Hansen, The CMA Evolution Strategy: A Tutorial
  * (arXiv:1604.00772), whose current defaults differ in the weights, c_c, c_1 and c_μ.

@@ -92,7 +92,7 @@ final class RestartRun {
   }
 
   /**
-   * The original's loop around Hansen's CMA-ES (docs/original.md, "CMA-ES as it ran"): stop tests, sample,
+   * The original's loop around Hansen's CMA-ES (docs/original.md section 8): stop tests, sample,
    * evaluate, update, until the generation cap, the stop cost or one of 0.99.40's own tests; then the final mean
    * is evaluated once and competes for best-ever. The initial mean is not evaluated, so generation g covers
    * evaluations (g-1)·λ + 1 .. g·λ.

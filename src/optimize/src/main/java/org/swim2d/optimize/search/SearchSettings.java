@@ -8,9 +8,9 @@ import java.util.Objects;
  * Everything that decides the outcome of a {@link CmaesSearch}: the same settings and objective give the same
  * result bit for bit, whatever {@code threads} is.
  *
- * <p>{@link #original(int, double)} gives the original program's choices (docs/original.md, "CMA-ES as it
- * ran"): Hansen's CMA-ES, start 0.05 in every coordinate, sigma 0.2, population 4 + floor(3 ln n), diagonal
- * covariance for the whole run.
+ * <p>{@link #original(int, double)} gives the original program's choices (docs/original.md section 8):
+ * Hansen's CMA-ES, start 0.05 in every coordinate, sigma 0.2, population 4 + floor(3 ln n), diagonal covariance
+ * for the whole run.
  *
  * @param iterations generation cap of each restart (it also enters the step-size damping as a short-run
  *     correction, in both engines, so it changes the search, not only where it stops)
