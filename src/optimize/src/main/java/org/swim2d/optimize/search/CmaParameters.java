@@ -18,7 +18,7 @@ import java.util.Objects;
  * @param lambda offspring per generation λ
  * @param mu parents μ = floor(λ / 2)
  * @param weights recombination weights w_i ∝ ln(μ + 1) − ln i, i = 1..μ, summing to 1
- * @param mueff variance-effective selection mass μ_eff = 1 / Σ w_i²
+ * @param mueff variance-effective selection mass μ_eff = (Σ w_i)² / Σ w_i² (= 1 / Σ w_i² up to rounding)
  * @param cs cumulation constant of the step-size path, c_σ = (μ_eff + 2) / (n + μ_eff + 3) (tutorial eq. 55)
  * @param damps step-size damping d_σ = (1 + 2 max(0, sqrt((μ_eff − 1) / (n + 1)) − 1)) · max(0.3, 1 − n /
  *     (1e-6 + G)) + c_σ, G the generation cap: eq. 55 times 0.99.40's short-run factor, so the cap changes the
@@ -64,11 +64,15 @@ public record CmaParameters(
     for (int i = 0; i < mu; ++i) {
       w[i] /= sum;
     }
-    double squares = 0;
+    // (Σ w)² / Σ w² of the normalised weights, as 0.99.40 computes it: not 1 / Σ w², since Σ w rounds to
+    // 0.9999999999999999 for some μ (6: the tadpole), and that last bit reaches every generation through sqrt(μ_eff).
+    double sum1 = 0;
+    double sum2 = 0;
     for (int i = 0; i < mu; ++i) {
-      squares += w[i] * w[i];
+      sum1 += w[i];
+      sum2 += w[i] * w[i];
     }
-    double mueff = 1 / squares;
+    double mueff = sum1 * sum1 / sum2;
     double cs = (mueff + 2) / (n + mueff + 3);
     // 0.99.40 caps by min(stopMaxIter, stopMaxFunEvals / lambda); the original sets no evaluation budget.
     long cap = Math.min(maxIterations, Long.MAX_VALUE / lambda);
