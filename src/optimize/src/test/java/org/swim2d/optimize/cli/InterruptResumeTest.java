@@ -26,9 +26,12 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class InterruptResumeTest {
   private static final ObjectMapper JSON = new ObjectMapper();
-  /** Two restarts at once on two threads, ~100 generations each: a few seconds, long enough to kill anywhere. */
-  private static final String[] RUN = {"paddle", "speed2", "--iterations", "100", "--restarts", "2", "--seed", "9",
-      "--threads", "2", "--quiet"};
+  /**
+   * Two restarts of 60 generations on one thread (so restart 1 starts when restart 0 ends): a few seconds, long
+   * enough to kill anywhere. The resumes run on other thread counts, which must not matter either.
+   */
+  private static final String[] RUN = {"paddle", "speed2", "--iterations", "60", "--restarts", "2", "--seed", "9",
+      "--threads", "1", "--quiet"};
 
   @TempDir static Path tmp;
   private static Path whole;
@@ -44,10 +47,8 @@ class InterruptResumeTest {
     record Moment(String name, Predicate<Path> reached) {}
     List<Moment> moments = List.of(
         new Moment("as soon as run.json exists", run -> Files.exists(run.resolve("run.json"))),
-        new Moment("after 40 generations", run -> rows(run) >= 40),
-        new Moment("after the first completed restart",
-            run -> rows(run) >= 100 && !Files.exists(run.resolve("state/restart-0.json"))
-                || !Files.exists(run.resolve("state/restart-1.json")) && rows(run) >= 100));
+        new Moment("after 25 generations", run -> rows(run) >= 25),
+        new Moment("after the first completed restart", run -> rows(run) >= 65));
     for (Moment m : moments) {
       Path run = tmp.resolve("kill-" + moments.indexOf(m));
       Process p = start(run, RUN);
@@ -57,7 +58,7 @@ class InterruptResumeTest {
       JsonNode killed = JSON.readTree(run.resolve("run.json").toFile());
       assertEquals("running", killed.get("outcome").get("status").asText(), m.name() + ": run.json after a kill");
 
-      Cli.Run resumed = Cli.run("--resume", run.toString(), "--quiet", "--threads", "1");
+      Cli.Run resumed = Cli.run("--resume", run.toString(), "--quiet", "--threads", "2");
       assertEquals(0, resumed.status(), m.name() + ": " + resumed);
       assertSameAsWhole(run, m.name());
     }
@@ -67,12 +68,12 @@ class InterruptResumeTest {
   void killedTwiceOnceWhileResuming() throws Exception {
     Path run = tmp.resolve("twice");
     Process p = start(run, RUN);
-    waitFor(p, run, r -> rows(r) >= 30, "30 generations");
+    waitFor(p, run, r -> rows(r) >= 20, "20 generations");
     p.destroyForcibly();
     assertTrue(p.waitFor(30, TimeUnit.SECONDS));
     int before = rows(run);
     Process again = start(run, "--resume", run.toString(), "--quiet", "--threads", "2");
-    waitFor(again, run, r -> rows(r) >= before + 40, "40 more generations");
+    waitFor(again, run, r -> rows(r) >= before + 30, "30 more generations");
     again.destroyForcibly();
     assertTrue(again.waitFor(30, TimeUnit.SECONDS));
     assertEquals(0, Cli.run("--resume", run.toString(), "--quiet").status());
@@ -83,7 +84,7 @@ class InterruptResumeTest {
   void ctrlCWritesTheBestSoFarAndResumeFinishesTheSameRun() throws Exception {
     Path run = tmp.resolve("ctrlc");
     Process p = start(run, RUN);
-    waitFor(p, run, r -> rows(r) >= 50, "50 generations");
+    waitFor(p, run, r -> rows(r) >= 30, "30 generations");
     interrupt(p);
     if (!p.waitFor(5, TimeUnit.SECONDS)) {
       p.destroy(); // SIGINT is ignored when the JVM inherits it ignored (a background job); SIGTERM runs the same hook
