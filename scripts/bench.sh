@@ -4,11 +4,14 @@
 #   1. episode vs bare JBox2D vs fluid alone, per character, interleaved in one warm JVM (Interleaved), and the
 #      same benchmarks under JMH with the GC profiler (allocation per step); one table (BenchReport);
 #   2. end to end, as whole commands: tadpole highIters, 300 human iterations, 4 restarts on 1 vs 2 threads, and
-#      the optimizer's overhead (time outside episodes);
+#      the optimizer's overhead (time outside episodes); the default engine: one restart's evaluations per second
+#      on 2 threads over 1 (tadpole highIters, humanFlySwim) and the per-generation checkpoint's cost, side by side
+#      in one JVM (EngineScaling); tadpole highIters end to end against the original's 4.53 s, and the fixed cost
+#      of a short run with and without the warm-up thread (alternating fresh JVMs);
 #   3. the outside check: evaluate tadpole params/tadpole.csv --seconds 3601 minus --seconds 1801, each in a fresh
 #      JVM, against bare JBox2D timed the same way.
 #
-# Usage, from anywhere:  scripts/bench.sh [--no-build] [--skip-e2e]
+# Usage, from anywhere:  scripts/bench.sh [--no-build] [--skip-e2e] [--engine-only]
 # Environment: BENCH_OUT (output folder, default runs/bench-<time>), INTERLEAVED_SECONDS (per character, default
 # 12), SWIM2D_ORIGINAL_PARAMS (the original's parameter files, used where params/ lacks one; default
 # src/optimize/src/test/resources/original-params, the checkout's copies).
@@ -18,11 +21,13 @@ cd "$(dirname "$0")/.."
 
 build=1
 e2e=1
+engine_only=0
 for a in "$@"; do
   case "$a" in
     --no-build) build=0 ;;
     --skip-e2e) e2e=0 ;;
-    *) echo "usage: scripts/bench.sh [--no-build] [--skip-e2e]" >&2; exit 2 ;;
+    --engine-only) engine_only=1 ;;
+    *) echo "usage: scripts/bench.sh [--no-build] [--skip-e2e] [--engine-only]" >&2; exit 2 ;;
   esac
 done
 
@@ -42,11 +47,60 @@ fi
 median() { sort -g | awk '{v[NR]=$1} END {if (NR==0) print "nan"; else if (NR%2) print v[(NR+1)/2]; else print (v[NR/2]+v[NR/2+1])/2}'; }
 now() { date +%s%N; }
 secs() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.3f", (b-a)/1e9}'; }
+# A whole command: wall (date), user + sys (GNU time); prints "wall cpu".
+timed() {
+  local log=$1
+  shift
+  local t0 t1
+  t0=$(now)
+  /usr/bin/time -f "%U %S" -o "$out/time.tmp" "$@" >"$log" 2>&1
+  t1=$(now)
+  echo "$(secs "$t0" "$t1") $(awk '{printf "%.2f", $1 + $2}' "$out/time.tmp")"
+}
 
 {
   echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//'), load $(cut -d' ' -f1-3 /proc/loadavg)"
   java -version 2>&1 | head -1
 } | tee "$out/machine.txt" >&2
+
+
+# The default engine (docs/performance.md, "The search loop"). The original program's tadpole highIters, measured
+# side by side with swim2d on this machine type when the goal was set: 4.53 s wall, median of 5 (its five
+# time-seeded runs of docs/original.md section 13.2: 4.62 s).
+ORIGINAL_TADPOLE_HIGHITERS_S=4.53
+engine() {
+  echo "engine 1/3: one restart, 1 vs 2 threads and the checkpoint, side by side in one JVM (EngineScaling) ..." >&2
+  for c in "tadpole highIters" "humanFlySwim -"; do
+    # shellcheck disable=SC2086
+    java -cp "$jar" org.swim2d.bench.EngineScaling $c "${ENGINE_ROUNDS:-5}" >>"$out/engine.txt" 2>"$out/engine.log"
+  done
+  awk -F'\t' '$1=="SCALING" {printf "one restart of %s %s (%d evaluations): %.0f evaluations/s on 1 thread, %.0f on 2: %.2fx (goal >= 1.8); a checkpoint after every generation: %+.2f %% of the run (goal < 1 %%)\n", $2, $3, $4, $5, $6, $7, 100 * $8}' "$out/engine.txt"
+  echo "engine 2/3: tadpole highIters --seed 1, whole command, warm-up thread on and off, 5 alternating rounds ..." >&2
+  for round in 1 2 3 4 5; do
+    for w in true false; do
+      rm -rf "$out/th-$w"
+      read -r wall cpu < <(timed "$out/th-$w.log" java -Dswim2d.warmUp=$w -jar "$opt" tadpole highIters --seed 1 --quiet --out "$out/th-$w")
+      echo "$wall $cpu" >>"$out/th-$w.txt"
+      rm -rf "$out/one-$w"
+      read -r wall cpu < <(timed "$out/one-$w.log" java -Dswim2d.warmUp=$w -jar "$opt" tadpole highIters --iterations 1 --seed 1 --quiet --out "$out/one-$w")
+      echo "$wall $cpu" >>"$out/one-$w.txt"
+    done
+    read -r wall cpu < <(timed "$out/version.log" java -jar "$opt" --version)
+    echo "$wall $cpu" >>"$out/version.txt"
+  done
+  col() { awk -v c="$2" '{print $c}' "$out/$1.txt" | median; }
+  awk -v on="$(col th-true 1)" -v off="$(col th-false 1)" -v cpu="$(col th-true 2)" -v o="$ORIGINAL_TADPOLE_HIGHITERS_S" 'BEGIN {
+    printf "tadpole highIters --seed 1 end to end: %.2f s wall (%.2f s CPU; warm-up off: %.2f s) against the original'"'"'s %.2f s: %.2fx (goal <= 0.6x)\n", on, cpu, off, o, on / o }'
+  echo "engine 3/3: the fixed cost of a short run (medians of the same 5 rounds) ..." >&2
+  awk -v v="$(col version 1)" -v on="$(col one-true 1)" -v off="$(col one-false 1)" -v con="$(col one-true 2)" -v coff="$(col one-false 2)" 'BEGIN {
+    printf "fixed cost: java -jar swim-optimize.jar --version %.2f s; tadpole highIters --iterations 1 (14 evaluations and the run folder) %.2f s wall, %.2f s CPU with the warm-up, %.2f s wall, %.2f s CPU without\n", v, on, con, off, coff }'
+}
+
+if [ "$engine_only" = 1 ]; then
+  if [ ! -f "$opt" ]; then echo "engine: pending ($opt not built)"; exit 1; fi
+  engine
+  exit 0
+fi
 
 echo "1/3 interleaved episode / bare / fluid (${INTERLEAVED_SECONDS:-12} s per character) ..." >&2
 java "${props[@]}" -cp "$jar" org.swim2d.bench.Interleaved "${INTERLEAVED_SECONDS:-12}" >"$out/interleaved.txt" 2>"$out/interleaved.log"
@@ -69,16 +123,6 @@ if [ ! -f "$opt" ]; then
   exit 0
 fi
 
-# A whole command: wall (date), user + sys (GNU time); prints "wall cpu".
-timed() {
-  local log=$1
-  shift
-  local t0 t1
-  t0=$(now)
-  /usr/bin/time -f "%U %S" -o "$out/time.tmp" "$@" >"$log" 2>&1
-  t1=$(now)
-  echo "$(secs "$t0" "$t1") $(awk '{printf "%.2f", $1 + $2}' "$out/time.tmp")"
-}
 evals() { grep -m1 '"evaluations"' "$1/run.json" | tr -dc '0-9'; }
 
 echo "2/3 end to end (whole commands: JVM start, JIT warm-up and the run folder's files included) ..." >&2
@@ -117,6 +161,8 @@ done
 awk -v a="$(cat "$out/serial-t1.wall")" -v b="$(cat "$out/serial-t2.wall")" \
   'BEGIN {printf "the same with -XX:+UseSerialGC: %.2f s / %.2f s = %.2fx\n", a, b, a / b}'
 
+engine
+echo
 echo "    optimizer overhead in one JVM (CmaesSearch timing its objective) ..." >&2
 java -cp "$jar" org.swim2d.bench.OverheadProbe tadpole highIters >"$out/overhead.txt" 2>&1
 java -cp "$jar" org.swim2d.bench.OverheadProbe humanFlyRefTraj - 300 >>"$out/overhead.txt" 2>&1
