@@ -307,25 +307,21 @@ final class Optimization {
     Objective objective = evaluator::cost;
     CmaesSearch search = new CmaesSearch(job.search(), job.character().layout().size());
     RunDirectory dir = RunDirectory.create(job.folder());
-    RunTimes.Clock clock = RunTimes.start();
-    int toRun = job.search().restarts() - job.resume().completed().size();
-    SearchResult result;
-    RunJournal journal = new RunJournal(dir, job.record(), evaluator, job.resume(), job.history(), job.before());
-    try (ProgressListener progress = progress(job, toRun)) {
-      result = search.run(objective, SearchListener.all(journal, progress), cancel, job.resume(), pool);
-    } catch (IllegalArgumentException e) {
-      journal.close();
-      if (job.resumed()) { // the completed restarts or checkpoints do not fit the settings
-        throw new InputException(job.folder().resolve(RunDirectory.RUN_JSON) + ": " + e.getMessage(), e);
+    try (RunDirectory.Lock lock = dir.lock()) {
+      RunTimes.Clock clock = RunTimes.start();
+      int toRun = job.search().restarts() - job.resume().completed().size();
+      SearchResult result;
+      RunJournal journal = new RunJournal(dir, job.record(), evaluator, job.resume(), job.history(), job.before());
+      try (ProgressListener progress = progress(job, toRun)) {
+        result = search.run(objective, SearchListener.all(journal, progress), cancel, job.resume(), pool);
+      } catch (RuntimeException e) {
+        journal.close();
+        throw e;
       }
-      throw e;
-    } catch (RuntimeException e) {
-      journal.close();
-      throw e;
+      RunTimes times = clock.stop();
+      EpisodeResult best = journal.finish(result, job.label() + ", seed " + job.search().seed());
+      return new Outcome(job, result, best, times);
     }
-    RunTimes times = clock.stop();
-    EpisodeResult best = journal.finish(result, job.label() + ", seed " + job.search().seed());
-    return new Outcome(job, result, best, times);
   }
 
   private ProgressListener progress(Job job, int restarts) {

@@ -9,7 +9,11 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
+import java.nio.channels.FileChannel;
+import java.nio.channels.FileLock;
+import java.nio.channels.OverlappingFileLockException;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 import java.time.ZonedDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.List;
@@ -49,6 +53,9 @@ public final class RunDirectory {
   public static final String STATE = "state";
   /** The format of the state files. */
   public static final String STATE_FORMAT = "swim2d-checkpoint/1";
+
+  /** Held while a process writes the folder; the operating system releases it when the process ends, however. */
+  public static final String LOCK = ".lock";
 
   /** A state file: its format and the restart's state. */
   record Checkpoint(String format, RestartState restart) {}
@@ -101,6 +108,54 @@ public final class RunDirectory {
 
   public Path file(String name) {
     return folder.resolve(name);
+  }
+
+  /**
+   * Takes the folder for this process: an exclusive lock on {@value #LOCK}, so two processes (a run and a
+   * {@code --resume} of it, or two tasks of a sweep given the same folder) never write one folder at once. The
+   * lock goes with the process, also when it is killed.
+   *
+   * @throws InputException if another process holds it
+   */
+  public Lock lock() {
+    try {
+      FileChannel channel = FileChannel.open(file(LOCK), StandardOpenOption.CREATE, StandardOpenOption.WRITE);
+      FileLock lock;
+      try {
+        lock = channel.tryLock();
+      } catch (OverlappingFileLockException e) {
+        lock = null;
+      }
+      if (lock == null) {
+        channel.close();
+        throw new InputException(folder + ": another swim-optimize is writing this run folder (wait for it, or "
+            + "stop it and --resume)");
+      }
+      return new Lock(channel, lock);
+    } catch (IOException e) {
+      throw new InputException(folder + ": cannot lock the run folder (" + e.getMessage() + ")");
+    }
+  }
+
+  /** The folder's lock, released by {@link #close()} or with the process. */
+  public static final class Lock implements AutoCloseable {
+    private final FileChannel channel;
+    private final FileLock lock;
+
+    private Lock(FileChannel channel, FileLock lock) {
+      this.channel = channel;
+      this.lock = lock;
+    }
+
+    @Override
+    public void close() {
+      try {
+        lock.release();
+        channel.close();
+      } catch (IOException e) {
+        throw new UncheckedIOException(e);
+      }
+    }
   }
 
   /** params.csv with the best vector and its character, experiment and cost. */

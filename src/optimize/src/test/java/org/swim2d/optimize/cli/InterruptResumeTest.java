@@ -74,6 +74,9 @@ class InterruptResumeTest {
     int before = rows(run);
     Process again = start(run, "--resume", run.toString(), "--quiet", "--threads", "2");
     waitFor(again, run, r -> rows(r) >= before + 30, "30 more generations");
+    Cli.Run meanwhile = Cli.run("--resume", run.toString(), "--quiet");
+    assertEquals(2, meanwhile.status(), "a folder another process writes is refused: " + meanwhile);
+    assertTrue(meanwhile.err().contains("another swim-optimize is writing this run folder"), meanwhile.err());
     again.destroyForcibly();
     assertTrue(again.waitFor(30, TimeUnit.SECONDS));
     assertEquals(0, Cli.run("--resume", run.toString(), "--quiet").status());
