@@ -42,20 +42,13 @@ class OptimizationJobTest {
         "--threads", "1");
     assertTrue(run.status() == 0, run.err());
     assertEquals(Files.readString(cli.resolve("params.csv")), Files.readString(gui.resolve("params.csv")));
-    assertEquals(Files.readString(cli.resolve("history.csv")).lines().map(OptimizationJobTest::withoutTime).toList(),
-        Files.readString(gui.resolve("history.csv")).lines().map(OptimizationJobTest::withoutTime).toList());
+    assertEquals(Files.readString(cli.resolve("history.csv")), Files.readString(gui.resolve("history.csv")));
     ObjectMapper json = new ObjectMapper();
     JsonNode a = json.readTree(cli.resolve("run.json").toFile());
     JsonNode b = json.readTree(gui.resolve("run.json").toFile());
     assertEquals(a.get("subject"), b.get("subject"));
     assertEquals(a.get("settings"), b.get("settings"));
     assertEquals(a.get("outcome"), b.get("outcome"));
-  }
-
-  /** history.csv's last column is wall time, which differs between two runs. */
-  private static String withoutTime(String line) {
-    int comma = line.lastIndexOf(',');
-    return comma < 0 ? line : line.substring(0, comma);
   }
 
   @Test

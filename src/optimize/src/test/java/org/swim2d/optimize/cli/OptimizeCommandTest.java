@@ -54,7 +54,6 @@ class OptimizeCommandTest {
     return ParameterFile.read(run.resolve("params.csv"), CharacterLibrary.locate().load(character).layout());
   }
 
-  /** history.csv without the elapsed column (wall time is the one thing allowed to differ). */
   @ParameterizedTest(name = "{0} {1}")
   @CsvSource({"paddle, speed2, 6, hansen", "tadpole, highIters, 4, hansen", "paddle, speed2, 6, commons",
       "paddle, speed2, 6, original"})
