@@ -1,6 +1,7 @@
 package org.swim2d.optimize.cost;
 
 import java.util.ArrayList;
+import java.util.concurrent.ForkJoinTask;
 import java.util.List;
 import org.swim2d.control.Episode;
 import org.swim2d.control.EpisodeSettings;
@@ -81,19 +82,39 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
     if (variants.isEmpty()) {
       return main;
     }
-    List<CostTerms> terms = new ArrayList<>(variants.size());
-    boolean blown = main.blownUp();
-    for (ExperimentSpec.FluidVariant v : variants) {
+    EpisodeResult[] results = new EpisodeResult[variants.size()];
+    RuntimeException[] failures = new RuntimeException[variants.size()];
+    List<ForkJoinTask<?>> episodes = new ArrayList<>();
+    for (int i = 0; i < variants.size(); i++) {
+      ExperimentSpec.FluidVariant v = variants.get(i);
       if (v.isNominal()) {
-        terms.add(main.terms());
+        results[i] = main;
         continue;
       }
-      ExperimentSpec single = experiment.withoutFluidVariants();
-      if (v.weights() != null) {
-        single = single.withWeights(v.weights());
+      int slot = i;
+      episodes.add(ForkJoinTask.adapt(() -> {
+        try {
+          results[slot] = variant(v).evaluate(params, seconds, List.of());
+        } catch (RuntimeException e) {
+          failures[slot] = e;
+        }
+      }));
+    }
+    // On the optimizer's pool the other fluids' episodes are forked, so idle workers take them: a robust
+    // experiment's generation then splits into (variants x lambda) episodes instead of lambda evaluations.
+    if (ForkJoinTask.inForkJoinPool() && episodes.size() > 1) {
+      ForkJoinTask.invokeAll(episodes);
+    } else {
+      episodes.forEach(ForkJoinTask::invoke);
+    }
+    for (RuntimeException e : failures) {
+      if (e != null) {
+        throw e;
       }
-      EpisodeResult r = new Evaluator(character, single, settings.withFluid(fluid(v)))
-          .evaluate(params, seconds, List.of());
+    }
+    List<CostTerms> terms = new ArrayList<>(variants.size());
+    boolean blown = main.blownUp();
+    for (EpisodeResult r : results) {
       blown |= r.blownUp();
       terms.add(r.terms());
     }
@@ -106,6 +127,15 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
     return new EpisodeResult(total, mean, main.seconds(), main.steps(), main.meanSpeed(), main.finalX(),
         main.finalY(), main.finalAngle(), main.maxAbsAngleDeviation(), main.minWindowSpeed2s(), main.maxDepth(),
         main.energy(), blown);
+  }
+
+  /** The evaluator of one fluid variant: its fluid, its weights if it has its own, no further variants. */
+  private Evaluator variant(ExperimentSpec.FluidVariant v) {
+    ExperimentSpec single = experiment.withoutFluidVariants();
+    if (v.weights() != null) {
+      single = single.withWeights(v.weights());
+    }
+    return new Evaluator(character, single, settings.withFluid(fluid(v)));
   }
 
   /** The settings' fluid with a variant's density and drag factors applied. */

@@ -141,6 +141,28 @@ class ExperimentExtensionsTest {
   }
 
   @Test
+  void onTheOptimizersPoolTheFluidsRunInParallelAndGiveTheSameBits() throws IOException {
+    CharacterSpec robust = swimmer("\"weights\": {\"speed\": 1, \"depth\": 1},"
+        + " \"fluidVariants\": [{}, {\"density\": 0.8}, {\"drag\": 1.2}, {\"density\": 1.2, \"drag\": 0.5}]");
+    Evaluator e = new Evaluator(robust, robust.experiment("default"), EpisodeSettings.defaults());
+    EpisodeResult alone = e.evaluate(X);
+    java.util.Set<String> threads = java.util.concurrent.ConcurrentHashMap.newKeySet();
+    Evaluator watched = new Evaluator(robust, robust.experiment("default"), EpisodeSettings.defaults());
+    try (org.swim2d.optimize.search.EvaluationPool pool = new org.swim2d.optimize.search.EvaluationPool(2)) {
+      double[][] xs = new double[6][];
+      java.util.Arrays.fill(xs, X);
+      double[] costs = pool.evaluate(x -> {
+        threads.add(Thread.currentThread().getName());
+        return watched.cost(x);
+      }, xs, () -> false);
+      for (double c : costs) {
+        assertEquals(alone.cost(), c, 0, "bit for bit, whichever thread ran which fluid");
+      }
+    }
+    assertEquals(2, threads.size());
+  }
+
+  @Test
   void onlyTheNominalVariantChangesNothing() throws IOException {
     EpisodeSettings s = EpisodeSettings.defaults();
     CharacterSpec plain = swimmer("\"weights\": {\"speed\": 1}");
