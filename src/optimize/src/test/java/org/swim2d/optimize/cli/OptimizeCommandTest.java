@@ -174,4 +174,38 @@ class OptimizeCommandTest {
     System.arraycopy(b, 0, all, a.length, b.length);
     return all;
   }
+
+  @Test
+  void aRunFolderOfTheEarlierFormatResumesByRestarts() throws IOException {
+    // A Commons run of two restarts, made into a folder as the version before checkpoints left it after Ctrl-C in
+    // restart 1: format 1, no strategy (Commons was the only engine), no status, history with its elapsed column.
+    String[] args = {"paddle", "speed2", "--iterations", "8", "--restarts", "2", "--seed", "4", "--strategy",
+        "commons", "--quiet", "--threads", "1"};
+    Path whole = tmp.resolve("whole");
+    assertEquals(0, Cli.run(concat(args, "--out", whole.toString())).status());
+    Path old = tmp.resolve("old");
+    Files.createDirectories(old);
+    var tree = (com.fasterxml.jackson.databind.node.ObjectNode) JSON.readTree(whole.resolve("run.json").toFile());
+    tree.put("format", "swim2d-run/1");
+    ((com.fasterxml.jackson.databind.node.ObjectNode) tree.get("settings")).remove("strategy");
+    var outcome = (com.fasterxml.jackson.databind.node.ObjectNode) tree.get("outcome");
+    outcome.remove("status");
+    outcome.put("interrupted", true);
+    var restarts = (com.fasterxml.jackson.databind.node.ArrayNode) outcome.get("restarts");
+    restarts.remove(1);
+    ((com.fasterxml.jackson.databind.node.ObjectNode) restarts.get(0)).remove("stopConditions");
+    Files.writeString(old.resolve("run.json"), JSON.writerWithDefaultPrettyPrinter().writeValueAsString(tree));
+    List<String> rows = Files.readAllLines(whole.resolve("history.csv"));
+    StringBuilder history = new StringBuilder(rows.get(0) + ",elapsed\n");
+    rows.stream().skip(1).filter(r -> r.startsWith("0,")).forEach(r -> history.append(r).append(",0.25\n"));
+    Files.writeString(old.resolve("history.csv"), history.toString());
+
+    Cli.Run resumed = Cli.run("--resume", old.toString(), "--quiet");
+    assertEquals(0, resumed.status(), resumed.toString());
+    assertArrayEquals(Files.readAllBytes(whole.resolve("params.csv")), Files.readAllBytes(old.resolve("params.csv")));
+    assertArrayEquals(Files.readAllBytes(whole.resolve("history.csv")), Files.readAllBytes(old.resolve("history.csv")),
+        "the kept rows carried over, the new ones written, in the current format");
+    assertEquals(JSON.readTree(whole.resolve("run.json").toFile()).get("outcome").get("restarts"),
+        JSON.readTree(old.resolve("run.json").toFile()).get("outcome").get("restarts"));
+  }
 }
