@@ -2,7 +2,9 @@ package org.swim2d.control;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.swim2d.control.spec.BodyPlan;
 import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ImpossibleBodyException;
 import org.swim2d.physics.SwimWorld;
 
 /**
@@ -39,13 +41,24 @@ public final class Episode {
   private double time;
   private boolean blownUp;
 
+  /**
+   * Builds the world and its characters.
+   *
+   * @throws ImpossibleBodyException if a vector's body cannot be built; thrown before any world exists, so nothing
+   *     is left half-made
+   */
   public Episode(EpisodeSettings settings, List<Entry> entries) {
+    BodyPlan[] plans = new BodyPlan[entries.size()];
+    for (int i = 0; i < plans.length; i++) {
+      Entry e = entries.get(i);
+      plans[i] = e.spec().forLegacy(settings.legacy()).bodyPlan(e.params());
+    }
     this.settings = settings;
     this.world = new SwimWorld(settings.world(), settings.fluid());
     this.swimmers = new Swimmer[entries.size()];
     for (int i = 0; i < swimmers.length; i++) {
       Entry e = entries.get(i);
-      swimmers[i] = Swimmer.build(world, e.spec(), e.params(), settings.legacy(), 0);
+      swimmers[i] = Swimmer.build(world, e.spec(), plans[i], e.params(), settings.legacy(), 0);
     }
   }
 

@@ -9,6 +9,7 @@ import org.jbox2d.dynamics.BodyDef;
 import org.jbox2d.dynamics.joints.RevoluteJoint;
 import org.jbox2d.dynamics.joints.RevoluteJointDef;
 import org.swim2d.control.spec.BasisSpec;
+import org.swim2d.control.spec.BodyPlan;
 import org.swim2d.control.spec.BodySpec;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ControllerSpec;
@@ -18,11 +19,12 @@ import org.swim2d.physics.SwimWorld;
 
 /**
  * A character built into a world: its bodies, joints and one {@link JointDrive} per controller, made from a
- * {@link CharacterSpec} and a parameter vector. {@link #actuate} is step 2 of the original's order of operations
+ * {@link CharacterSpec} and a parameter vector (whose morphology slots, if any, give the body: {@link BodyPlan}). {@link #actuate} is step 2 of the original's order of operations
  * (facts section 1) and allocates nothing.
  */
 public final class Swimmer {
   private final CharacterSpec spec;
+  private final BodyPlan plan;
   private final Body[] bodies;
   private final RevoluteJoint[] joints;
   private final JointDrive[] drives;
@@ -37,9 +39,10 @@ public final class Swimmer {
   private double stepEnergy;
   private double legacyStepEnergy;
 
-  private Swimmer(CharacterSpec spec, Body[] bodies, RevoluteJoint[] joints, JointDrive[] drives, Body root,
-      double surface) {
+  private Swimmer(CharacterSpec spec, BodyPlan plan, Body[] bodies, RevoluteJoint[] joints, JointDrive[] drives,
+      Body root, double surface) {
     this.spec = spec;
+    this.plan = plan;
     this.bodies = bodies;
     this.joints = joints;
     this.drives = drives;
@@ -63,16 +66,26 @@ public final class Swimmer {
   public static Swimmer build(SwimWorld world, CharacterSpec character, double[] params, Set<Legacy> legacy,
       double x) {
     CharacterSpec spec = character.forLegacy(legacy);
+    return build(world, spec, spec.bodyPlan(params), params, legacy, x);
+  }
+
+  /**
+   * Builds {@code character} with the body {@code plan} (its {@link CharacterSpec#bodyPlan} for {@code params},
+   * resolved by the caller before anything is added to the world) driven by {@code params}.
+   */
+  public static Swimmer build(SwimWorld world, CharacterSpec character, BodyPlan plan, double[] params,
+      Set<Legacy> legacy, double x) {
+    CharacterSpec spec = character.forLegacy(legacy);
     if (params.length != spec.layout().size()) {
       throw new IllegalArgumentException(
           spec.id() + ": expected " + spec.layout().size() + " parameters, got " + params.length);
     }
-    Point rootPos = spec.bodies().get(spec.bodyIndex(spec.root())).position();
+    Point rootPos = plan.bodies().get(spec.bodyIndex(spec.root())).position();
     double surface = world.fluid().params().surfaceHeight();
     double dx = x - rootPos.x();
     double dy = surface - rootPos.y();
 
-    List<BodySpec> bs = spec.bodies();
+    List<BodySpec> bs = plan.bodies();
     Body[] bodies = new Body[bs.size()];
     for (int i = 0; i < bodies.length; i++) {
       BodySpec b = bs.get(i);
@@ -81,7 +94,7 @@ public final class Swimmer {
       bodies[i].setUserData(b);
     }
 
-    List<JointSpec> js = spec.joints();
+    List<JointSpec> js = plan.joints();
     RevoluteJoint[] joints = new RevoluteJoint[js.size()];
     for (int i = 0; i < joints.length; i++) {
       JointSpec j = js.get(i);
@@ -114,7 +127,7 @@ public final class Swimmer {
             reaction, passive);
       }
     }
-    return new Swimmer(spec, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())], surface);
+    return new Swimmer(spec, plan, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())], surface);
   }
 
   /** The phase input of controller {@code c}: time, or the angle of its phase joint. */
@@ -211,6 +224,11 @@ public final class Swimmer {
 
   public CharacterSpec spec() {
     return spec;
+  }
+
+  /** The body as built: the file's, or the one the vector's morphology slots gave. */
+  public BodyPlan plan() {
+    return plan;
   }
 
   public Body root() {

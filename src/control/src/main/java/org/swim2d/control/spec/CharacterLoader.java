@@ -36,7 +36,12 @@ public final class CharacterLoader {
 
   private static final Set<String> TOP =
       Set.of("id", "description", "include", "root", "bodies", "joints", "controllers", "experiments",
-          "originalUnusedSlots");
+          "originalUnusedSlots", "base", "morphology");
+  /** A file with a base takes its creature from it and may only name itself, describe, free the body, re-aim. */
+  private static final Set<String> DERIVED = Set.of("id", "description", "base", "morphology", "experiments");
+  private static final Set<String> MORPHOLOGY = Set.of("bodies", "joints", "hold");
+  private static final Set<String> HOLD = Set.of("total", "by", "weight");
+  private static final Set<String> BODY_SLOT = Set.of("offset", "scale", "abs", "floor", "bounds");
   private static final Set<String> PART = Set.of("description", "include", "bodies", "joints", "controllers");
   private static final Set<String> BODY =
       Set.of("name", "box", "polygon", "circle", "position", "angle", "density", "color", "legacy");
@@ -80,10 +85,33 @@ public final class CharacterLoader {
 
   private static Source read(Path file) {
     MessageDigest digest = sha256();
+    List<Path> paths = new ArrayList<>();
+    List<JsonNodes> tops = new ArrayList<>();
+    JsonNodes top = parse(file, digest, paths).requireObject(TOP);
+    tops.add(top);
+    Path current = file;
+    Set<Path> chain = new HashSet<>();
+    chain.add(file.toAbsolutePath().normalize());
+    while (top.has("base")) { // the creature comes from the base file (and its base ...)
+      top.requireObject(DERIVED);
+      JsonNodes b = top.get("base");
+      if (!b.node().isTextual()) {
+        throw b.error("must be a character file name relative to this file");
+      }
+      Path baseFile = current.resolveSibling(b.node().asText());
+      if (!Files.isRegularFile(baseFile)) {
+        throw b.error("base file " + baseFile + " does not exist");
+      }
+      if (!chain.add(baseFile.toAbsolutePath().normalize())) {
+        throw b.error("is based on itself (cycle through " + baseFile.getFileName() + ")");
+      }
+      top = parse(baseFile, digest, paths).requireObject(TOP);
+      tops.add(top);
+      current = baseFile;
+    }
     List<JsonNodes> files = new ArrayList<>();
-    JsonNodes top = parse(file, digest).requireObject(TOP);
-    collectFiles(file, top, files, digest, new HashSet<>());
-    return new Source(file, top, files, HexFormat.of().formatHex(digest.digest()));
+    collectFiles(current, top, files, digest, new HashSet<>(), paths);
+    return new Source(file, tops, files, HexFormat.of().formatHex(digest.digest()), paths);
   }
 
   /**
@@ -92,16 +120,29 @@ public final class CharacterLoader {
    */
   static final class Source {
     private final Path file;
-    private final JsonNodes top;
+    /** The file itself, then its base, the base's base ...: the first that has a field gives it. */
+    private final List<JsonNodes> tops;
     private final List<JsonNodes> files;
     private final String hash;
+    private final List<Path> paths;
     private final Map<Set<Legacy>, CharacterSpec> cache = new java.util.concurrent.ConcurrentHashMap<>();
 
-    Source(Path file, JsonNodes top, List<JsonNodes> files, String hash) {
+    Source(Path file, List<JsonNodes> tops, List<JsonNodes> files, String hash, List<Path> paths) {
       this.file = file;
-      this.top = top;
+      this.tops = List.copyOf(tops);
       this.files = files;
       this.hash = hash;
+      this.paths = List.copyOf(paths);
+    }
+
+    /** The field from the file or the nearest base that has it, or null. */
+    JsonNodes field(String key) {
+      for (JsonNodes t : tops) {
+        if (t.has(key)) {
+          return t.get(key);
+        }
+      }
+      return null;
     }
 
     CharacterSpec resolve(Set<Legacy> legacy) {
@@ -124,23 +165,30 @@ public final class CharacterLoader {
     for (JsonNodes f : src.files) {
       collect(f, parts);
     }
-    JsonNodes top = src.top;
+    JsonNodes top = src.tops.get(0);
+    JsonNodes base = src.tops.get(src.tops.size() - 1);
     String id = top.text("id");
-    String root = top.text("root");
+    String root = base.text("root");
     validate(parts);
     if (parts.bodies.stream().noneMatch(b -> b.name().equals(root))) {
-      throw top.get("root").error("unknown body '" + root + "'");
+      throw base.get("root").error("unknown body '" + root + "'");
     }
     List<Integer> unused = new ArrayList<>();
-    if (top.has("originalUnusedSlots")) {
-      for (JsonNodes n : top.get("originalUnusedSlots").elements()) {
+    if (base.has("originalUnusedSlots")) {
+      for (JsonNodes n : base.get("originalUnusedSlots").elements()) {
         unused.add((int) n.asDouble());
       }
     }
-    ParameterLayout layout = layout(parts, unused);
+    JsonNodes morphologyNode = src.field("morphology");
+    Morphology morphology = morphologyNode == null ? Morphology.NONE : morphology(morphologyNode, parts, root);
+    ParameterLayout layout = layout(parts, unused, morphology, morphologyNode);
     List<ExperimentSpec> experiments = new ArrayList<>();
     Set<String> names = new HashSet<>();
-    for (JsonNodes e : top.get("experiments").elements()) {
+    JsonNodes experimentsNode = src.field("experiments");
+    if (experimentsNode == null) {
+      experimentsNode = base.get("experiments"); // throws: missing field
+    }
+    for (JsonNodes e : experimentsNode.elements()) {
       ExperimentSpec x = experiment(overridden(e, EXPERIMENT));
       if (!names.add(x.name())) {
         throw e.error("duplicate experiment name '" + x.name() + "'");
@@ -148,14 +196,17 @@ public final class CharacterLoader {
       experiments.add(x);
     }
     if (!names.contains(ExperimentSpec.DEFAULT)) {
-      throw top.get("experiments").error("needs one experiment named 'default'");
+      throw experimentsNode.error("needs one experiment named 'default'");
     }
-    return new CharacterSpec(id, top.text("description", ""), src.file, src.hash, root, parts.bodies,
-        parts.joints, parts.controllers, layout, experiments, legacy, src::resolve);
+    JsonNodes description = src.field("description");
+    return new CharacterSpec(id, description == null ? "" : description.node().asText(),
+        src.file, src.hash, src.paths, root, parts.bodies, parts.joints, parts.controllers, layout, morphology,
+        experiments, legacy, src::resolve);
   }
 
-  private static JsonNodes parse(Path file, MessageDigest digest) {
+  private static JsonNodes parse(Path file, MessageDigest digest, List<Path> paths) {
     String name = file.getFileName().toString();
+    paths.add(file);
     byte[] bytes;
     try {
       bytes = Files.readAllBytes(file);
@@ -178,7 +229,7 @@ public final class CharacterLoader {
 
   /** Every file in build order: each file's includes (recursively) before the file itself. */
   private static void collectFiles(Path file, JsonNodes node, List<JsonNodes> out, MessageDigest digest,
-      Set<Path> visiting) {
+      Set<Path> visiting, List<Path> paths) {
     Path real = file.toAbsolutePath().normalize();
     if (!visiting.add(real)) {
       throw node.error("includes itself (cycle through " + file.getFileName() + ")");
@@ -192,8 +243,8 @@ public final class CharacterLoader {
         if (!Files.isRegularFile(partFile)) {
           throw inc.error("included file " + partFile + " does not exist");
         }
-        JsonNodes part = parse(partFile, digest).requireObject(PART);
-        collectFiles(partFile, part, out, digest, visiting);
+        JsonNodes part = parse(partFile, digest, paths).requireObject(PART);
+        collectFiles(partFile, part, out, digest, visiting, paths);
       }
     }
     out.add(node);
@@ -298,15 +349,9 @@ public final class CharacterLoader {
       java.util.Collections.reverse(v);
       poly = new ShapeSpec.Polygon(v);
     }
-    int n = v.size();
-    for (int i = 0; i < n; i++) {
-      Point a = v.get(i);
-      Point b = v.get((i + 1) % n);
-      Point c = v.get((i + 2) % n);
-      double cross = (b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x());
-      if (cross <= 1e-12) {
-        throw p.error("is not strictly convex (at vertex " + ((i + 1) % n) + ")");
-      }
+    int bad = poly.notConvexAt();
+    if (bad >= 0) {
+      throw p.error("is not strictly convex (at vertex " + bad + ")");
     }
     return poly;
   }
@@ -591,7 +636,8 @@ public final class CharacterLoader {
    * character that adds deep gaits keeps its surface stroke's slots in place); shared blocks must have the same
    * slots.
    */
-  private static ParameterLayout layout(Parts p, List<Integer> unused) {
+  private static ParameterLayout layout(Parts p, List<Integer> unused, Morphology morphology,
+      JsonNodes morphologyNode) {
     List<String> names = new ArrayList<>();
     Map<String, List<String>> blocks = new LinkedHashMap<>();
     for (ControllerSpec.Owned o : ControllerSpec.inParameterOrder(p.controllers)) {
@@ -613,7 +659,242 @@ public final class CharacterLoader {
         throw new InputException("originalUnusedSlots: index " + u + " outside 0.." + (originalSize - 1));
       }
     }
+    if (morphology.active()) {
+      if (!unused.isEmpty()) {
+        throw morphologyNode.error("cannot be combined with originalUnusedSlots (the original program's vectors "
+            + "have no body slots)");
+      }
+      for (String n : morphology.names()) {
+        if (names.contains(n)) {
+          throw morphologyNode.error("slot name '" + n + "' is also a controller slot: rename the block or body");
+        }
+        names.add(n);
+      }
+    }
     return new ParameterLayout(names, unused.stream().sorted().distinct().toList());
+  }
+
+  /**
+   * {@code "morphology": {"bodies": {<body>: {<key>: slot, ...}}, "joints": {<joint>: {...}}, "hold": {...}}}:
+   * the optimized body dimensions in canonical order (bodies, then joints, in the file's order; keys as
+   * {@link BodySlot.Kind} lists them, vertices by index) and the total held fixed (docs/formats.md).
+   */
+  private static Morphology morphology(JsonNodes m, Parts parts, String root) {
+    m.requireObject(MORPHOLOGY);
+    List<BodySlot> slots = new ArrayList<>();
+    if (m.has("bodies")) {
+      JsonNodes bs = m.get("bodies").requireObject(names(parts.bodies.stream().map(BodySpec::name).toList()));
+      for (BodySpec b : parts.bodies) {
+        if (bs.has(b.name())) {
+          slots.addAll(bodySlots(bs.get(b.name()), b));
+        }
+      }
+    }
+    if (m.has("joints")) {
+      JsonNodes js = m.get("joints").requireObject(names(parts.joints.stream().map(JointSpec::name).toList()));
+      for (JointSpec j : parts.joints) {
+        if (js.has(j.name())) {
+          slots.addAll(jointSlots(js.get(j.name()), j));
+        }
+      }
+    }
+    if (slots.isEmpty()) {
+      throw m.error("frees nothing: name at least one body or joint dimension");
+    }
+    Morphology.Hold hold = null;
+    if (m.has("hold")) {
+      hold = hold(m.get("hold"), parts, slots, root);
+    }
+    return new Morphology(slots, hold);
+  }
+
+  private static Set<String> names(List<String> names) {
+    return new HashSet<>(names);
+  }
+
+  private static List<BodySlot> bodySlots(JsonNodes n, BodySpec b) {
+    List<String> allowed = new ArrayList<>(List.of("density"));
+    List<BodySlot.Kind> kinds = new ArrayList<>();
+    ShapeSpec shape = b.shape();
+    if (shape instanceof ShapeSpec.Box) {
+      kinds.addAll(List.of(BodySlot.Kind.LENGTH, BodySlot.Kind.WIDTH));
+    } else if (shape instanceof ShapeSpec.Circle) {
+      kinds.add(BodySlot.Kind.RADIUS);
+    } else {
+      kinds.addAll(List.of(BodySlot.Kind.SCALE, BodySlot.Kind.SCALE_X, BodySlot.Kind.SCALE_Y));
+      allowed.add("mirror");
+      for (int i = 0; i < ((ShapeSpec.Polygon) shape).vertices().size(); i++) {
+        allowed.add("vertex" + i + ".x");
+        allowed.add("vertex" + i + ".y");
+      }
+    }
+    kinds.forEach(k -> allowed.add(k.key()));
+    n.requireObject(new HashSet<>(allowed));
+    List<BodySlot> out = new ArrayList<>();
+    for (BodySlot.Kind k : kinds) {
+      if (n.has(k.key())) {
+        double file = switch (k) {
+          case LENGTH -> ((ShapeSpec.Box) shape).width();
+          case WIDTH -> ((ShapeSpec.Box) shape).height();
+          case RADIUS -> ((ShapeSpec.Circle) shape).radius();
+          default -> 1;
+        };
+        out.add(slot(n.get(k.key()), k, b.name(), -1, -1, file));
+      }
+    }
+    if (n.has("scale") && (n.has("scaleX") || n.has("scaleY"))) {
+      throw n.error("frees scale and scaleX/scaleY together: free one uniform scale or the two axes");
+    }
+    if (shape instanceof ShapeSpec.Polygon poly) {
+      boolean mirror = n.bool("mirror", false);
+      List<Point> v = poly.vertices();
+      Set<Integer> freed = new HashSet<>();
+      for (int i = 0; i < v.size(); i++) {
+        for (BodySlot.Kind k : List.of(BodySlot.Kind.VERTEX_X, BodySlot.Kind.VERTEX_Y)) {
+          String key = "vertex" + i + "." + k.key();
+          if (!n.has(key)) {
+            continue;
+          }
+          JsonNodes sn = n.get(key);
+          int partner = -1;
+          if (mirror) {
+            partner = mirrorOf(v, i);
+            if (partner < 0) {
+              throw sn.error("with mirror, vertex " + i + " " + pointText(v.get(i)) + " needs its mirror image "
+                  + pointText(new Point(v.get(i).x(), -v.get(i).y())) + " among the vertices");
+            }
+            if (partner == i && k == BodySlot.Kind.VERTEX_Y) {
+              throw sn.error("vertex " + i + " lies on the body's x axis: with mirror it moves along x only");
+            }
+            if (partner != i && freed.contains(partner)) {
+              throw sn.error("vertex " + i + " is the mirror image of vertex " + partner + ": free one of them");
+            }
+          }
+          freed.add(i);
+          Point p = v.get(i);
+          out.add(slot(sn, k, b.name(), i, partner, k == BodySlot.Kind.VERTEX_X ? p.x() : p.y()));
+        }
+      }
+    } else if (n.has("mirror")) {
+      throw n.get("mirror").error("only a polygon's vertices can be mirrored");
+    }
+    if (n.has("density")) {
+      out.add(slot(n.get("density"), BodySlot.Kind.DENSITY, b.name(), -1, -1, b.density()));
+    }
+    return out;
+  }
+
+  /** The vertex at (x, -y) of vertex {@code i}: {@code i} itself on the axis, -1 if there is none. */
+  private static int mirrorOf(List<Point> v, int i) {
+    Point p = v.get(i);
+    if (Math.abs(p.y()) <= 1e-12) {
+      return i;
+    }
+    for (int j = 0; j < v.size(); j++) {
+      if (j != i && Math.abs(v.get(j).x() - p.x()) <= 1e-12 && Math.abs(v.get(j).y() + p.y()) <= 1e-12) {
+        return j;
+      }
+    }
+    return -1;
+  }
+
+  private static String pointText(Point p) {
+    return "[" + BodySlot.format(p.x()) + ", " + BodySlot.format(p.y()) + "]";
+  }
+
+  private static List<BodySlot> jointSlots(JsonNodes n, JointSpec j) {
+    n.requireObject(Set.of("limit", "lower", "upper"));
+    if (!j.limited()) {
+      throw n.error("joint '" + j.name() + "' has no limits to optimize (give it \"limits\" in joints)");
+    }
+    if (n.has("limit") && (n.has("lower") || n.has("upper"))) {
+      throw n.error("frees limit and lower/upper together: free the symmetric range or its two ends");
+    }
+    List<BodySlot> out = new ArrayList<>();
+    if (n.has("limit")) {
+      if (j.lower() != -j.upper()) {
+        throw n.get("limit").error("frees a symmetric range, but the file's limits [" + BodySlot.format(j.lower())
+            + ", " + BodySlot.format(j.upper()) + "] are not symmetric: free lower and upper");
+      }
+      out.add(slot(n.get("limit"), BodySlot.Kind.LIMIT, j.name(), -1, -1, j.upper()));
+    }
+    if (n.has("lower")) {
+      out.add(slot(n.get("lower"), BodySlot.Kind.LOWER, j.name(), -1, -1, j.lower()));
+    }
+    if (n.has("upper")) {
+      out.add(slot(n.get("upper"), BodySlot.Kind.UPPER, j.name(), -1, -1, j.upper()));
+    }
+    return out;
+  }
+
+  /**
+   * One slot: {@code {"bounds": [min, max], "offset": o, "scale": s, "abs": a, "floor": f}}, the mapping of
+   * {@link Mapping} with offset defaulting to the file's value and scale to its magnitude (x is then a relative
+   * change); bounds are required and must hold the file's value.
+   */
+  private static BodySlot slot(JsonNodes s, BodySlot.Kind kind, String owner, int vertex, int mirror,
+      double file) {
+    s.requireObject(BODY_SLOT);
+    if (!s.has("bounds")) {
+      throw s.error("needs hard bounds: \"bounds\": [min, max]");
+    }
+    JsonNodes bn = s.get("bounds");
+    Point b = bn.point();
+    if (!(b.x() <= b.y())) {
+      throw bn.error("min must be <= max, were " + b.x() + ", " + b.y());
+    }
+    boolean positive = kind.isSize() && kind != BodySlot.Kind.VERTEX_X && kind != BodySlot.Kind.VERTEX_Y
+        || kind == BodySlot.Kind.DENSITY;
+    if (positive && !(b.x() > 0)) {
+      throw bn.error("a " + kind.key() + " must stay > 0: min must be > 0, was " + b.x());
+    }
+    if (kind == BodySlot.Kind.LIMIT && b.x() < 0) {
+      throw bn.error("a symmetric limit is >= 0: min must be >= 0, was " + b.x());
+    }
+    if (!(file >= b.x() && file <= b.y())) {
+      throw bn.error("do not contain the file's value " + file);
+    }
+    if (!s.has("scale") && file == 0) {
+      throw s.error("needs a scale (the file's value is 0, so the default scale, its magnitude, would be 0)");
+    }
+    double scale = s.has("scale") ? s.get("scale").asDouble() : Math.abs(file);
+    if (scale == 0) {
+      throw s.get("scale").error("must not be 0");
+    }
+    Mapping m = new Mapping(null, scale, s.number("offset", file), s.bool("abs", false),
+        s.number("floor", Double.NEGATIVE_INFINITY));
+    return new BodySlot(kind, owner, vertex, mirror, m, b.x(), b.y(), file);
+  }
+
+  /** {@code {"total": "area"|"mass", "by": "normalise"|"penalty", "weight": w}}. */
+  private static Morphology.Hold hold(JsonNodes h, Parts parts, List<BodySlot> slots, String root) {
+    h.requireObject(HOLD);
+    String total = h.text("total");
+    Morphology.Quantity q = switch (total) {
+      case "area" -> Morphology.Quantity.AREA;
+      case "mass" -> Morphology.Quantity.MASS;
+      default -> throw h.get("total").error("must be area or mass, was '" + total + "'");
+    };
+    String by = h.text("by");
+    Morphology.Method method = switch (by) {
+      case "normalise", "normalize" -> Morphology.Method.NORMALISE;
+      case "penalty" -> Morphology.Method.PENALTY;
+      default -> throw h.get("by").error("must be normalise or penalty, was '" + by + "'");
+    };
+    double weight = 0;
+    if (method == Morphology.Method.PENALTY) {
+      weight = h.positive("weight");
+    } else if (h.has("weight")) {
+      throw h.get("weight").error("only a penalty has a weight");
+    }
+    double target = q == Morphology.Quantity.AREA ? BodyPlan.totalArea(parts.bodies)
+        : BodyPlan.totalMass(parts.bodies);
+    Morphology m = new Morphology(slots, new Morphology.Hold(q, method, weight, target));
+    if (method == Morphology.Method.NORMALISE
+        && !new BodyBuilder(m, parts.bodies, parts.joints, root).rescales()) {
+      throw h.error("normalising needs a free size (or, holding the mass, a free density) to rescale");
+    }
+    return m.hold();
   }
 
   private static MessageDigest sha256() {

@@ -17,7 +17,10 @@ import org.swim2d.control.ParameterLayout;
  * @param id the character's name ({@code tadpole}); the file is {@code characters/<id>.json}
  * @param source the file it was read from
  * @param contentHash SHA-256 of the file and the parts it includes, recorded with every optimization
+ * @param files the character file and every file it includes or is based on, in reading order
  * @param root the body whose motion the cost and statistics measure
+ * @param morphology which body dimensions are optimized (their slots end the layout), {@link Morphology#NONE}
+ *     for a fixed body
  * @param legacy the legacy switches whose overrides this spec has applied
  * @param variants the same character for another set of legacy switches (cached)
  */
@@ -26,16 +29,19 @@ public record CharacterSpec(
     String description,
     Path source,
     String contentHash,
+    List<Path> files,
     String root,
     List<BodySpec> bodies,
     List<JointSpec> joints,
     List<ControllerSpec> controllers,
     ParameterLayout layout,
+    Morphology morphology,
     List<ExperimentSpec> experiments,
     Set<Legacy> legacy,
     Function<Set<Legacy>, CharacterSpec> variants) {
   public CharacterSpec {
     legacy = Set.copyOf(legacy);
+    files = List.copyOf(files);
     bodies = List.copyOf(bodies);
     joints = List.copyOf(joints);
     controllers = List.copyOf(controllers);
@@ -45,6 +51,24 @@ public record CharacterSpec(
   /** This character with the overrides of exactly {@code switches} applied (itself if they are the same). */
   public CharacterSpec forLegacy(Set<Legacy> switches) {
     return legacy.equals(switches) ? this : variants.apply(switches);
+  }
+
+  /**
+   * The body {@code params} gives this character: the file's own for a fixed body, else the one its morphology slots
+   * (the last slots of the vector) describe.
+   *
+   * @throws ImpossibleBodyException if that body cannot be built
+   */
+  public BodyPlan bodyPlan(double[] params) {
+    if (params.length != layout.size()) {
+      throw new IllegalArgumentException(id + ": expected " + layout.size() + " parameters, got " + params.length);
+    }
+    return morphology.plan(bodies, joints, root, params, layout.size() - morphology.slots().size());
+  }
+
+  /** Index in the parameter vector of morphology slot {@code slot}. */
+  public int morphologyIndex(int slot) {
+    return layout.size() - morphology.slots().size() + slot;
   }
 
   public int bodyIndex(String name) {

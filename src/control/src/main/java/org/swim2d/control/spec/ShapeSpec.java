@@ -33,6 +33,24 @@ public sealed interface ShapeSpec {
       }
       return a / 2;
     }
+
+    /**
+     * The first vertex at which the outline does not turn strictly left (counter-clockwise and strictly convex, as
+     * JBox2D needs), or -1 if there is none.
+     */
+    public int notConvexAt() {
+      int n = vertices.size();
+      for (int i = 0; i < n; i++) {
+        Point a = vertices.get(i);
+        Point b = vertices.get((i + 1) % n);
+        Point c = vertices.get((i + 2) % n);
+        double cross = (b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x());
+        if (cross <= 1e-12) {
+          return (i + 1) % n;
+        }
+      }
+      return -1;
+    }
   }
 
   /** A disc of the given radius. */

@@ -11,7 +11,9 @@ import org.swim2d.control.spec.CharacterLibrary;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.gui.view.Palette;
+import org.swim2d.control.spec.ImpossibleBodyException;
 import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.io.ParameterSet;
 
 /**
  * Reads a scene's character and parameter files. Every problem becomes one line of text (the file, the line or
@@ -52,9 +54,12 @@ public final class SceneLoader {
       if (p.params() == null) {
         params = startVector(spec, experiment);
         source = "start vector";
+        checkBody(spec, params, null, spec.id() + " (start vector)");
       } else {
-        params = ParameterFile.read(p.params(), spec.layout()).toArray();
+        ParameterSet set = ParameterFile.read(p.params(), spec.layout());
+        params = set.toArray();
         source = p.params().getFileName().toString();
+        checkBody(spec, params, set, p.params());
       }
       Color color = p.color() != null ? p.color() : Palette.character(i);
       parts.add(new LoadedScene.Part(spec, experiment, params, source, color));
@@ -64,6 +69,20 @@ public final class SceneLoader {
       recorded = RecordedSettings.of(scene.parts().get(0).params()).orElse(null);
     }
     return new LoadedScene(scene, parts, recorded);
+  }
+
+  /**
+   * The vector's body can be built, or an {@link InputException} naming the file, the line of the slot to blame and
+   * the slot ({@code p.csv:27: body.tail2.length: 1.93 is outside its bounds [0.1, 1.5]}).
+   */
+  private static void checkBody(CharacterSpec spec, double[] params, ParameterSet set, Object where) {
+    try {
+      spec.bodyPlan(params);
+    } catch (ImpossibleBodyException e) {
+      int index = spec.morphologyIndex(e.slot());
+      throw new InputException((set == null ? String.valueOf(where) : set.where(where, index)) + ": "
+          + e.getMessage(), e);
+    }
   }
 
   /** The search's start vector: the experiment's initial value in every slot. */

@@ -16,9 +16,11 @@ import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.InputException;
 import org.swim2d.control.Legacy;
 import org.swim2d.control.StepObserver;
+import org.swim2d.control.spec.BodyPlan;
 import org.swim2d.control.spec.CharacterLibrary;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.control.spec.ImpossibleBodyException;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.AtomicFiles;
@@ -112,16 +114,61 @@ final class EvaluateCommand implements Callable<Integer> {
     if (trace != null) {
       checkWritable(trace);
     }
+    double[] x = params.toArray();
+    BodyPlan plan = bodyPlan(character, params, file);
     Evaluator evaluator = new Evaluator(character, experiment, settings);
-    EpisodeResult result = run(evaluator, params.toArray(), length);
+    EpisodeResult result = run(evaluator, x, length);
     PrintWriter out = spec.commandLine().getOut();
     if (json) {
-      out.println(toJson(character, experiment, file, settings, result));
+      Map<String, Object> m = jsonMap(character, experiment, file, settings, result);
+      if (character.morphology().active()) {
+        m.put("body", bodyMap(character, plan));
+      }
+      out.println(toJson(m));
     } else {
       print(out, character, experiment, file, settings, result);
+      if (character.morphology().active()) {
+        printBody(out, character, plan);
+      }
     }
     out.flush();
     return 0;
+  }
+
+  /**
+   * The body the file's vector gives, or the one-line reason it cannot be built, naming the file, the line of the
+   * slot to blame and the slot ({@code p.csv:27: body.tail2.length: 1.93 is outside its bounds [0.1, 1.5]}).
+   */
+  static BodyPlan bodyPlan(CharacterSpec character, ParameterSet params, Path file) {
+    try {
+      return character.bodyPlan(params.toArray());
+    } catch (ImpossibleBodyException e) {
+      throw new InputException(params.where(file, character.morphologyIndex(e.slot())) + ": " + e.getMessage(), e);
+    }
+  }
+
+  /** {@code evaluate --json}'s {@code body}: every morphology slot's value as built, and the totals. */
+  static Map<String, Object> bodyMap(CharacterSpec character, BodyPlan plan) {
+    Map<String, Object> slots = new LinkedHashMap<>();
+    double[] v = plan.values();
+    List<String> names = character.morphology().names();
+    for (int k = 0; k < v.length; k++) {
+      slots.put(names.get(k), v[k]);
+    }
+    Map<String, Object> m = new LinkedHashMap<>();
+    m.put("slots", slots);
+    m.put("area", plan.area());
+    m.put("mass", plan.mass());
+    return m;
+  }
+
+  private static void printBody(PrintWriter out, CharacterSpec character, BodyPlan plan) {
+    double[] v = plan.values();
+    List<String> names = character.morphology().names();
+    for (int k = 0; k < v.length; k++) {
+      out.printf("  %-22s %s%n", names.get(k), Numbers.brief(v[k]));
+    }
+    out.printf("  %-22s %s m², mass %s kg%n", "body area", Numbers.brief(plan.area()), Numbers.brief(plan.mass()));
   }
 
   private EpisodeResult run(Evaluator evaluator, double[] x, double length) {
@@ -172,6 +219,9 @@ final class EvaluateCommand implements Callable<Integer> {
     terms.put("energy", r.terms().energy());
     terms.put("orientation", r.terms().orientation());
     terms.put("depth", r.terms().depth());
+    if (r.terms().body() != 0) {
+      terms.put("body", r.terms().body());
+    }
     m.put("terms", terms);
     m.put("seconds", simulatedSeconds(r, settings));
     m.put("steps", r.steps());
@@ -206,9 +256,12 @@ final class EvaluateCommand implements Callable<Integer> {
 
   static String toJson(CharacterSpec character, ExperimentSpec experiment, Path file, EpisodeSettings settings,
       EpisodeResult r) {
+    return toJson(jsonMap(character, experiment, file, settings, r));
+  }
+
+  private static String toJson(Map<String, Object> m) {
     try {
-      return new ObjectMapper().disable(SerializationFeature.INDENT_OUTPUT)
-          .writeValueAsString(jsonMap(character, experiment, file, settings, r));
+      return new ObjectMapper().disable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(m);
     } catch (JsonProcessingException e) {
       throw new IllegalStateException(e);
     }

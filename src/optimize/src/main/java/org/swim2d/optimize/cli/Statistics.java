@@ -14,6 +14,9 @@ final class Statistics {
     line(out, "  displacement term", Numbers.brief(r.terms().displacement()));
     line(out, "  energy term", Numbers.brief(r.terms().energy()));
     line(out, "  orientation term", Numbers.brief(r.terms().orientation()));
+    if (r.terms().body() != 0) {
+      line(out, "  body term", Numbers.brief(r.terms().body()));
+    }
     if (r.terms().depth() != 0) {
       line(out, "  depth term", Numbers.brief(r.terms().depth()));
     }

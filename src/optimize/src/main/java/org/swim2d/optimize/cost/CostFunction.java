@@ -28,7 +28,10 @@ import org.swim2d.control.spec.ExperimentSpec;
  *       from the start).
  * </ul>
  *
- * One instance observes one episode.
+ * An optimized body whose total is held by a penalty adds that penalty once, as the {@code body} term
+ * ({@link org.swim2d.control.spec.BodyPlan#penalty()}).
+ *
+ * <p>One instance observes one episode.
  */
 public final class CostFunction implements StepObserver {
   private final ExperimentSpec experiment;
@@ -87,7 +90,7 @@ public final class CostFunction implements StepObserver {
     Swimmer s = e.swimmer(swimmer);
     double x = s.root().getPosition().x - s.startX();
     double disp = experiment.displacementWeight() * Math.abs(experiment.goalDisplacement() - x);
-    return new CostTerms(speed, disp, energy, orientation, depth);
+    return new CostTerms(speed, disp, energy, orientation, depth, s.plan().penalty());
   }
 
   public ExperimentSpec experiment() {

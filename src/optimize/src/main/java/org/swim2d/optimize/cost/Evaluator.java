@@ -8,6 +8,7 @@ import org.swim2d.control.StepObserver;
 import org.swim2d.control.SwimStatistics;
 import org.swim2d.control.Swimmer;
 import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ImpossibleBodyException;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.physics.FluidParams;
 
@@ -19,6 +20,9 @@ import org.swim2d.physics.FluidParams;
  * its cost and terms are the means over the variants (the nominal variant reuses the main episode; a variant may
  * weigh the terms its own way), while the
  * statistics are those of the main episode in the settings' own fluid.
+ *
+ * <p>Each episode builds the body its vector gives (a character's morphology slots); a vector whose body cannot be
+ * built is not a crash but a penalised result ({@link #impossibleBody()}).
  *
  * @param character the creature
  * @param experiment cost weights, goals and episode length
@@ -52,7 +56,12 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
    * with extra observers such as a trace writer.
    */
   public EpisodeResult evaluate(double[] params, double seconds, List<StepObserver> extra) {
-    Episode e = newEpisode(params);
+    Episode e;
+    try {
+      e = newEpisode(params);
+    } catch (ImpossibleBodyException impossible) {
+      return impossibleBody();
+    }
     if (extra.isEmpty()) {
       e.world().fluid().setRecording(false); // only observers could read the fluid's record of the last step
     }
@@ -106,6 +115,16 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
     return new EpisodeResult(total, mean, main.seconds(), main.steps(), main.meanSpeed(), main.finalX(),
         main.finalY(), main.finalAngle(), main.maxAbsAngleDeviation(), main.minWindowSpeed2s(), main.maxDepth(),
         main.energy(), blown);
+  }
+
+  /**
+   * The result of a vector whose body cannot be built: the penalty cost, all of it in the {@code body} term, no
+   * step simulated, counted as blown up (so the search gives it its penalty and counts it as penalised).
+   * {@code evaluate} refuses such a file with the reason instead ({@link CharacterSpec#bodyPlan}).
+   */
+  public static EpisodeResult impossibleBody() {
+    return new EpisodeResult(BLOW_UP_PENALTY, new CostTerms(0, 0, 0, 0, 0, BLOW_UP_PENALTY), 0, 0, Double.NaN,
+        Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN, true);
   }
 
   /** The settings' fluid with a variant's density and drag factors applied. */

@@ -118,6 +118,7 @@ public final class ParameterFile {
     ICSVParser parser = new RFC4180ParserBuilder().build(); // quotes like CSVWriter writes them, no escapes
     Map<String, String> metadata = new LinkedHashMap<>();
     List<Double> values = new ArrayList<>();
+    List<Integer> numbers = new ArrayList<>();
     boolean header = false;
     for (int n = 1; n <= lines.size(); n++) {
       String line = lines.get(n - 1).strip();
@@ -158,15 +159,17 @@ public final class ParameterFile {
             + "' at index " + index);
       }
       values.add(parseValue(at, fields[2]));
+      numbers.add(n);
     }
     if (values.size() != layout.size()) {
       throw new InputException(file + ": expected " + layout.size() + " values, got " + values.size());
     }
-    return new ParameterSet(values, metadata);
+    return new ParameterSet(values, metadata, numbers);
   }
 
   private static ParameterSet readOriginal(Path file, List<String> lines, ParameterLayout layout) {
     List<Double> values = new ArrayList<>();
+    List<Integer> numbers = new ArrayList<>();
     for (int n = 1; n <= lines.size(); n++) {
       String line = lines.get(n - 1).strip();
       if (line.isEmpty()) {
@@ -175,9 +178,10 @@ public final class ParameterFile {
       int comma = line.indexOf(',');
       // The original reader takes the text before the first comma.
       values.add(parseValue(file + ":" + n + ": ", comma < 0 ? line : line.substring(0, comma)));
+      numbers.add(n);
     }
     if (values.size() == layout.size()) {
-      return new ParameterSet(values, Map.of());
+      return new ParameterSet(values, Map.of(), numbers);
     }
     if (values.size() == layout.originalSize()) {
       double[] original = values.stream().mapToDouble(Double::doubleValue).toArray();

@@ -15,11 +15,23 @@ import java.util.OptionalDouble;
  *
  * @param values one value per slot, in layout order, all finite
  * @param metadata comment keys and values in file order
+ * @param lines the file's line number of each value (from 1), or empty when they are not known
  */
-public record ParameterSet(List<Double> values, Map<String, String> metadata) {
+public record ParameterSet(List<Double> values, Map<String, String> metadata, List<Integer> lines) {
   public ParameterSet {
     values = List.copyOf(Objects.requireNonNull(values, "values"));
     metadata = Collections.unmodifiableMap(new LinkedHashMap<>(Objects.requireNonNull(metadata, "metadata")));
+    lines = List.copyOf(Objects.requireNonNull(lines, "lines"));
+  }
+
+  /** Values and metadata, lines unknown. */
+  public ParameterSet(List<Double> values, Map<String, String> metadata) {
+    this(values, metadata, List.of());
+  }
+
+  /** {@code file:line} of value {@code index}, or just the file when the line is not known. */
+  public String where(Object file, int index) {
+    return index >= 0 && index < lines.size() ? file + ":" + lines.get(index) : String.valueOf(file);
   }
 
   /** The values as a fresh array, ready for a controller or a search's start vector. */

@@ -93,6 +93,9 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
     terms.put("energy", r.terms().energy());
     terms.put("orientation", r.terms().orientation());
     terms.put("depth", r.terms().depth());
+    if (r.terms().body() != 0) { // an optimized body held by a penalty (absent for a fixed body)
+      terms.put("body", r.terms().body());
+    }
     return terms;
   }
 
