@@ -20,9 +20,9 @@ class CharacterFilesTest {
   @Test
   void everyOriginalIdAndTheNewCreatureIsShipped() {
     assertEquals(
-        List.of("fish", "humanCrawl", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly", "humanFlyPolyTraj",
-            "humanFlyRefTraj", "humanFlySwim", "humanFlyTimePhase", "paddle", "tadpole", "tadpoleGaussMotor",
-            "tadpoleSineMotor"),
+        List.of("fish", "fishCruise", "fishFin", "humanCrawl", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly",
+            "humanFlyPolyTraj", "humanFlyRefTraj", "humanFlySwim", "humanFlyTimePhase", "paddle", "tadpole",
+            "tadpoleBody", "tadpoleEnergy", "tadpoleGaussMotor", "tadpoleSineMotor"),
         TestCharacters.library().ids());
   }
 
@@ -36,7 +36,11 @@ class CharacterFilesTest {
     "humanCrawlRefTraj, 16, 10, 9, 1",
     "humanCrawlSwim, 117, 10, 9, 1",
     "humanFlySwim, 46, 10, 9, 1",
-    "fish, 12, 5, 4, 2"
+    "fish, 12, 5, 4, 2",
+    "fishCruise, 12, 5, 4, 1",
+    "fishFin, 16, 5, 4, 1",
+    "tadpoleEnergy, 24, 5, 4, 1",
+    "tadpoleBody, 32, 5, 4, 1"
   })
   void dimensionsBodiesJointsAndExperiments(String id, int dims, int bodies, int joints, int experiments) {
     CharacterSpec c = TestCharacters.load(id);
@@ -144,7 +148,7 @@ class CharacterFilesTest {
   @Test
   void unknownCharacterListsTheValidNames() {
     var e = assertThrows(InputException.class, () -> TestCharacters.library().load("nosuchcreature"));
-    assertTrue(e.getMessage().startsWith("unknown character 'nosuchcreature' (valid: fish, humanCrawl,"),
+    assertTrue(e.getMessage().startsWith("unknown character 'nosuchcreature' (valid: fish, fishCruise, fishFin, humanCrawl,"),
         e.getMessage());
   }
 

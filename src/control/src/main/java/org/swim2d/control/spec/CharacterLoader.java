@@ -683,7 +683,7 @@ public final class CharacterLoader {
     m.requireObject(MORPHOLOGY);
     List<BodySlot> slots = new ArrayList<>();
     if (m.has("bodies")) {
-      JsonNodes bs = m.get("bodies").requireObject(names(parts.bodies.stream().map(BodySpec::name).toList()));
+      JsonNodes bs = requireNames(m.get("bodies"), parts.bodies.stream().map(BodySpec::name).toList(), "body");
       for (BodySpec b : parts.bodies) {
         if (bs.has(b.name())) {
           slots.addAll(bodySlots(bs.get(b.name()), b));
@@ -691,7 +691,7 @@ public final class CharacterLoader {
       }
     }
     if (m.has("joints")) {
-      JsonNodes js = m.get("joints").requireObject(names(parts.joints.stream().map(JointSpec::name).toList()));
+      JsonNodes js = requireNames(m.get("joints"), parts.joints.stream().map(JointSpec::name).toList(), "joint");
       for (JointSpec j : parts.joints) {
         if (js.has(j.name())) {
           slots.addAll(jointSlots(js.get(j.name()), j));
@@ -708,8 +708,19 @@ public final class CharacterLoader {
     return new Morphology(slots, hold);
   }
 
-  private static Set<String> names(List<String> names) {
-    return new HashSet<>(names);
+  /** An object keyed by body or joint names, each one the character has. */
+  private static JsonNodes requireNames(JsonNodes n, List<String> names, String what) {
+    if (!n.node().isObject()) {
+      throw n.error("must be an object of " + what + " name -> its free dimensions");
+    }
+    for (Iterator<String> it = n.node().fieldNames(); it.hasNext(); ) {
+      String k = it.next();
+      if (!names.contains(k)) {
+        throw new JsonNodes(n.file(), n.childPath(k), null).error("unknown " + what + " '" + k + "' (the "
+            + (what.equals("body") ? "bodies" : what + "s") + ": " + String.join(", ", names) + ")");
+      }
+    }
+    return n;
   }
 
   private static List<BodySlot> bodySlots(JsonNodes n, BodySpec b) {
@@ -775,8 +786,6 @@ public final class CharacterLoader {
           out.add(slot(sn, k, b.name(), i, partner, k == BodySlot.Kind.VERTEX_X ? p.x() : p.y()));
         }
       }
-    } else if (n.has("mirror")) {
-      throw n.get("mirror").error("only a polygon's vertices can be mirrored");
     }
     if (n.has("density")) {
       out.add(slot(n.get("density"), BodySlot.Kind.DENSITY, b.name(), -1, -1, b.density()));
