@@ -17,6 +17,7 @@ import org.swim2d.gui.record.Recorder;
 import org.swim2d.gui.scene.CameraHint;
 import org.swim2d.gui.scene.LoadedScene;
 import org.swim2d.gui.scene.Scene;
+import org.swim2d.gui.scene.SceneFiles;
 import org.swim2d.gui.scene.SceneLoader;
 import org.swim2d.gui.scene.SceneRegistry;
 import org.swim2d.gui.sim.PlaybackClock;
@@ -64,6 +65,8 @@ public final class SwimApp {
   private String status;
   private String lastError;
   private double fps;
+  private SceneFiles files = SceneFiles.none();
+  private String fileError;
 
   public SwimApp(SceneRegistry registry) {
     this.registry = registry;
@@ -125,6 +128,8 @@ public final class SwimApp {
     scene = s;
     adoptRecorded(loaded);
     sim = new Simulation(loaded, settings(), reference);
+    files = SceneFiles.of(loaded);
+    fileError = null;
     if (!sameScene) {
       camera.set(s.camera());
     }
@@ -185,11 +190,46 @@ public final class SwimApp {
     fire();
   }
 
+  /**
+   * Reloads the scene if one of its files (the character file, the files it includes or is based on, the
+   * parameter file) changed on disk since it was loaded: the scene rebuilds with the new file, the camera and the
+   * pause state stay. A file that no longer loads leaves the last good scene running and its one-line error on
+   * the screen ({@link #fileError()}) until it loads again. The window calls this twice a second; returns true if
+   * something changed.
+   */
+  public boolean checkFiles() {
+    if (!files.changed()) {
+      return false;
+    }
+    files = files.now(); // report each change once
+    SceneLoader.Outcome outcome = loader.tryLoad(scene);
+    if (outcome.ok()) {
+      adoptRecorded(outcome.scene());
+      sim = new Simulation(outcome.scene(), settings(), reference);
+      files = SceneFiles.of(outcome.scene());
+      fileError = null;
+      status = "reloaded " + scene.name() + " (a file changed on disk)";
+      clock.clear();
+    } else {
+      fileError = outcome.error();
+      lastError = fileError;
+    }
+    fire();
+    return true;
+  }
+
+  /** The one-line error of a scene file edited into something that does not load, or null. */
+  public String fileError() {
+    return fileError;
+  }
+
   /** The original's reset: re-reads the scene's files and starts again; on bad input restarts what is loaded. */
   public void reset() {
     SceneLoader.Outcome outcome = scenes.contains(scene) ? loader.tryLoad(scene) : null;
     if (outcome != null && outcome.ok()) {
       sim = new Simulation(outcome.scene(), settings(), reference);
+      files = SceneFiles.of(outcome.scene());
+      fileError = null;
     } else {
       if (outcome != null) {
         error(outcome.error());
@@ -473,7 +513,7 @@ public final class SwimApp {
     if (!legacy.isEmpty()) {
       title += "   legacy: " + org.swim2d.control.Legacy.format(legacy);
     }
-    return new Overlay(title, marks && paused, marks && recording(), clock.speed(), fps, status);
+    return new Overlay(title, marks && paused, marks && recording(), clock.speed(), fps, status, fileError);
   }
 
   public FrameRenderer renderer() {

@@ -12,7 +12,8 @@ import javax.swing.WindowConstants;
 /**
  * The window "Swimmer App": the world view in the centre, the scrollable side panel on the right, and the frame
  * loop, a Swing timer at about 60 frames per second that advances the simulation by the real time elapsed times
- * the playback speed and repaints. Closing it stops a running optimization (which writes its run folder) and
+ * the playback speed and repaints, and a slower one that reloads the scene when one of its files changes on disk.
+ * Closing it stops a running optimization (which writes its run folder) and
  * finishes a recording first.
  */
 public final class SwimFrame extends JFrame {
@@ -20,6 +21,7 @@ public final class SwimFrame extends JFrame {
   private final WorldView view;
   private final OptimizePanel optimize;
   private final Timer timer;
+  private final Timer watcher;
   private long lastNanos;
   private double fps;
 
@@ -46,6 +48,8 @@ public final class SwimFrame extends JFrame {
     });
     timer = new Timer(15, e -> frame());
     timer.setCoalesce(true);
+    watcher = new Timer(500, e -> app.checkFiles()); // edit a character file in any editor: the scene follows
+    watcher.setCoalesce(true);
     pack();
     java.awt.Rectangle screen = getGraphicsConfiguration().getBounds();
     setSize(Math.min(getWidth(), screen.width), Math.min(getHeight(), screen.height - 40));
@@ -56,6 +60,7 @@ public final class SwimFrame extends JFrame {
   public void start() {
     lastNanos = System.nanoTime();
     timer.start();
+    watcher.start();
     view.requestFocusInWindow();
   }
 
@@ -86,6 +91,7 @@ public final class SwimFrame extends JFrame {
   /** Stops the loop, a recording and an optimization (waiting until its run folder is written). */
   public void shutdown() {
     timer.stop();
+    watcher.stop();
     app.stopRecording();
     var job = optimize.job();
     if (job != null && job.running()) {

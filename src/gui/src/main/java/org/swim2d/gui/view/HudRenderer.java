@@ -8,6 +8,9 @@ import java.awt.geom.RoundRectangle2D;
 import java.util.ArrayList;
 import java.util.List;
 import org.swim2d.control.Episode;
+import org.swim2d.control.Swimmer;
+import org.swim2d.control.spec.BodyPlan;
+import org.swim2d.control.spec.Morphology;
 import org.swim2d.gui.sim.HudState;
 import org.swim2d.gui.sim.Simulation;
 import org.swim2d.gui.sim.SwimmerStats;
@@ -50,6 +53,10 @@ public final class HudRenderer {
   private void drawHud(Graphics2D g, Simulation sim, Overlay ov) {
     HudState h = sim.hud();
     List<Line> lines = new ArrayList<>();
+    if (ov.fileError() != null) {
+      lines.add(new Line(clip(ov.fileError(), 110), Palette.ERROR));
+      lines.add(new Line("the file no longer loads: showing its last good version", Palette.ERROR));
+    }
     lines.add(new Line(String.format("t = %6.2f s  / %.0f s    %sx", h.time(), h.episodeSeconds(), speed(ov.speed())),
         Palette.TEXT));
     for (SwimmerStats s : h.swimmers()) {
@@ -63,8 +70,10 @@ public final class HudRenderer {
       lines.add(new Line(String.format("cost so far %12.6g  (%s)", h.cost(), h.experiment()), Palette.TEXT));
       lines.add(new Line(String.format("  speed %.4g  disp %.4g  energy %.4g  orient %.4g", h.terms().speed(),
           h.terms().displacement(), h.terms().energy(), h.terms().orientation())
-          + (h.terms().depth() != 0 ? String.format("  depth %.4g", h.terms().depth()) : ""), Palette.TEXT_DIM));
+          + (h.terms().depth() != 0 ? String.format("  depth %.4g", h.terms().depth()) : "")
+          + (h.terms().body() != 0 ? String.format("  body %.4g", h.terms().body()) : ""), Palette.TEXT_DIM));
     }
+    bodyLines(sim, lines);
     EpisodeResult end = h.atEnd();
     if (end != null) {
       String tail = h.pristine() ? "= swim-optimize evaluate" : "fluid/settings/hands changed it";
@@ -81,6 +90,36 @@ public final class HudRenderer {
       lines.add(new Line(ov.status(), Palette.PHASE));
     }
     panel(g, 10, 10, ov.title(), lines);
+  }
+
+  /**
+   * For an optimized body (the first character's morphology slots), the values it was built with, a few to a line,
+   * and its total area and mass.
+   */
+  private static void bodyLines(Simulation sim, List<Line> lines) {
+    if (sim.episode().swimmerCount() == 0) {
+      return;
+    }
+    Swimmer s = sim.episode().swimmer(0);
+    Morphology m = s.spec().morphology();
+    if (!m.active()) {
+      return;
+    }
+    BodyPlan plan = s.plan();
+    double[] v = plan.values();
+    StringBuilder line = new StringBuilder("body");
+    for (int k = 0; k < v.length; k++) {
+      String item = String.format("  %s %.4g", m.slots().get(k).name().replaceFirst("^(body|joint)\\.", ""), v[k]);
+      if (line.length() + item.length() > 72) {
+        lines.add(new Line(line.toString(), Palette.PHASE));
+        line = new StringBuilder("    ");
+      }
+      line.append(item);
+    }
+    lines.add(new Line(line.toString(), Palette.PHASE));
+    lines.add(new Line(String.format("    area %.4g m²  mass %.4g kg%s", plan.area(), plan.mass(),
+        m.hold() == null ? "" : "  (" + m.hold().quantity().key() + " held, " + m.hold().method().name()
+            .toLowerCase(java.util.Locale.ROOT) + ")"), Palette.PHASE));
   }
 
   private static String speed(double s) {

@@ -9,9 +9,16 @@ package org.swim2d.gui.view;
  * @param speed playback speed, times real time
  * @param fps frames per second drawn (0 when unknown, e.g. offline rendering)
  * @param status one line about a running optimization, or null
+ * @param fileError the one-line error of a scene file that changed on disk and no longer loads (the scene shown is
+ *     the last good one), or null
  */
-public record Overlay(String title, boolean paused, boolean recording, double speed, double fps, String status) {
+public record Overlay(String title, boolean paused, boolean recording, double speed, double fps, String status,
+    String fileError) {
+  public Overlay(String title, boolean paused, boolean recording, double speed, double fps, String status) {
+    this(title, paused, recording, speed, fps, status, null);
+  }
+
   public static Overlay offline(String title) {
-    return new Overlay(title, false, false, 1, 0, null);
+    return new Overlay(title, false, false, 1, 0, null, null);
   }
 }

@@ -24,6 +24,7 @@ public final class Palette {
   public static final Color PANEL = new Color(0, 0, 0, 140);
   public static final Color GOOD = new Color(120, 230, 140);
   public static final Color WARN = new Color(255, 180, 80);
+  public static final Color ERROR = new Color(255, 95, 95);
 
   private static final Color[] CHARACTERS = {
     new Color(235, 64, 52), new Color(60, 200, 80), new Color(80, 140, 255)
