@@ -13,7 +13,9 @@ import org.swim2d.gui.ui.SwimFrame;
 /**
  * Takes a screenshot of the real window for a person to look at (run under xvfb-run, not a test):
  * {@code ScreenshotHarness OUT.png [character [params.csv]] [scene=NAME] [steps=N] [draw=drag,submerged,...]
- * [optimize=SECONDS] [size=WxH]}.
+ * [optimize=SECONDS] [size=WxH] [edit=FROM.json]}. {@code edit} copies FROM.json over the scene's character file
+ * (a file of yours, never a shipped one) once the steps are done and lets the window notice, as if an editor had
+ * saved it.
  */
 public final class ScreenshotHarness {
   private ScreenshotHarness() {}
@@ -54,6 +56,12 @@ public final class ScreenshotHarness {
         f[0].app().stepOnce();
       }
     });
+    if (opts.containsKey("edit")) {
+      Path character = f[0].app().simulation().scene().parts().get(0).spec().source();
+      java.nio.file.Files.copy(Path.of(opts.get("edit")), character,
+          java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+      SwingUtilities.invokeAndWait(() -> f[0].app().checkFiles());
+    }
     if (opts.containsKey("optimize")) {
       SwingUtilities.invokeAndWait(() -> {
         f[0].app().setPaused(false);

@@ -23,10 +23,12 @@ import picocli.CommandLine.Parameters;
  * java -jar dist/swim-report.jar best runs/paper/tadpole_highIters        # prints the best seed's run folder
  * java -jar dist/swim-report.jar report --runs runs/paper --params params --docs docs
  * java -jar dist/swim-report.jar corrections --runs runs/corrections --out docs/data/corrections.csv
+ * java -jar dist/swim-report.jar morphology --runs runs/morphology --pair tadpoleEnergy:tadpoleBody --docs docs
  * </pre>
  */
 @Command(name = "swim-report", mixinStandardHelpOptions = true, version = "swim-report 0.1.0",
-    subcommands = {SwimReport.Best.class, SwimReport.Report.class, SwimReport.Corrections.class},
+    subcommands = {SwimReport.Best.class, SwimReport.Report.class, SwimReport.Corrections.class,
+        SwimReport.Morphology.class},
     description = "Results document and figures from run folders (docs/results.md).")
 public final class SwimReport implements Runnable {
   public static void main(String[] args) {
@@ -147,6 +149,35 @@ public final class SwimReport implements Runnable {
       if (file != null) {
         m.put(key, file);
       }
+    }
+  }
+
+  /** Prints the morphology comparison and writes it into docs/morphology.md with its pictures. */
+  @Command(name = "morphology", description = "Fixed body against free body, seed by seed: print the comparison and "
+      + "write it into <docs>/morphology.md (between its markers) with the pictures in <docs>/images/.")
+  static final class Morphology implements Callable<Integer> {
+    @Option(names = "--runs", required = true, description = "folder of <character>_default/seed<S>/ run folders")
+    Path runs;
+
+    @Option(names = "--pair", required = true, paramLabel = "FIXED:FREE",
+        description = "a fixed-body character and its free-body twin, e.g. tadpoleEnergy:tadpoleBody (repeatable)")
+    List<String> pairs;
+
+    @Option(names = "--docs", defaultValue = "docs", description = "where morphology.md and images/ are")
+    Path docs;
+
+    @Option(names = "--no-pictures", description = "leave out the pictures (tests)")
+    boolean noPictures;
+
+    @Override
+    public Integer call() throws IOException {
+      List<MorphologyReport.Pair> p = pairs.stream().map(MorphologyReport.Pair::parse).toList();
+      String block = new MorphologyReport(CharacterLibrary.locate(), runs, docs.resolve("images"), !noPictures)
+          .render(p);
+      MorphologyReport.writeInto(docs.resolve("morphology.md"), block);
+      System.out.print(block);
+      System.out.println("wrote " + docs.resolve("morphology.md"));
+      return 0;
     }
   }
 
