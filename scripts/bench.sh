@@ -2,7 +2,8 @@
 # Performance benchmarks (issue 7, docs/performance.md). Not a test: nothing here fails on a slow machine.
 #
 #   1. episode vs bare JBox2D vs fluid alone, per character, interleaved in one warm JVM (Interleaved), and the
-#      same benchmarks under JMH with the GC profiler (allocation per step); one table (BenchReport);
+#      same benchmarks under JMH with the GC profiler (allocation per step); one table (BenchReport); then what
+#      building an optimized body per evaluation costs, and its allocation per step (BodyBuildBench);
 #   2. end to end, as whole commands: tadpole highIters, 300 human iterations, 4 restarts on 1 vs 2 threads, and
 #      the optimizer's overhead (time outside episodes);
 #   3. the outside check: evaluate tadpole params/tadpole.csv --seconds 3601 minus --seconds 1801, each in a fresh
@@ -55,6 +56,11 @@ java "${props[@]}" -jar "$jar" 'org.swim2d.bench.(EpisodeBench|StepPartsBench|St
 
 echo
 java -cp "$jar" org.swim2d.bench.BenchReport "$out/interleaved.txt" "$out/jmh.json" | tee "$out/table.md"
+echo
+echo "    building the body per evaluation (BodyBuildBench, -prof gc) ..." >&2
+java "${props[@]}" -jar "$jar" 'org.swim2d.bench.BodyBuildBench' -f 1 -wi 2 -w 1 -i 3 -r 1 \
+  -prof gc -rf json -rff "$out/body.json" >"$out/body.log" 2>&1
+java -cp "$jar" org.swim2d.bench.BodyBuildReport "$out/body.json" | tee "$out/body.md"
 echo
 
 ep_ms() { awk -F'\t' -v c="$1" '$1=="RESULT" && $2==c && $3=="episode" {print $4}' "$out/interleaved.txt"; }

@@ -7,11 +7,14 @@
 #   fishCruise    vs fishFin       cruise at 0.5 m/s with the least energy; the tail fin's shape free at its area
 #
 # then evaluates every run, prints the comparison and writes it into docs/morphology.md (between its markers), with
-# the pictures in docs/images/ (swim-report morphology; the GIFs with swim-gui render).
+# the pictures in docs/images/ (swim-report morphology).
 #
 #   scripts/morphology.sh                  # everything: about 10 minutes on 2 quiet cores
 #   SKIP_RUNS=1 scripts/morphology.sh      # only the comparison and pictures, from the runs already in $OUT
 #   SEEDS="1 2" JOBS=1 scripts/morphology.sh
+#   PAIRS=fishCruise:fishFin ITERATIONS=400 SEEDS="1 2" OUT=runs/morphology-long DOCS=runs/morphology-long/docs \
+#     scripts/morphology.sh
+#                                          # a longer budget for both sides (--iterations), reported elsewhere
 #
 # Runs go to $OUT/<character>_default/seed<S>/ (the run folder, with eval.json = evaluate --json of its params.csv).
 # At most $JOBS JVMs at once (default 2), each --threads 1 and under nice: the results do not depend on either.
@@ -23,7 +26,7 @@ JOBS=${JOBS:-2}
 SEEDS=${SEEDS:-"1 2 3 4 5"}
 JARS=${JARS:-$ROOT/dist}
 DOCS=${DOCS:-docs}
-PAIRS="tadpoleEnergy:tadpoleBody fishCruise:fishFin"
+PAIRS=${PAIRS:-"tadpoleEnergy:tadpoleBody fishCruise:fishFin"}
 start=$(date +%s)
 
 if [[ -z "${SKIP_BUILD:-}" && -z "${SKIP_RUNS:-}" ]]; then
@@ -36,12 +39,12 @@ run_one() { # character seed
   dir=$OUT/${c}_default/seed$s
   rm -rf "$dir"
   mkdir -p "$(dirname "$dir")"
-  $OPT "$c" --seed "$s" --threads 1 --quiet --out "$dir" > "$dir.log" 2>&1
+  $OPT "$c" --seed "$s" --threads 1 --quiet --out "$dir" ${ITERATIONS:+--iterations "$ITERATIONS"} > "$dir.log" 2>&1
   $OPT evaluate "$c" "$dir/params.csv" --json > "$dir/eval.json"
   echo "$(date +%T) done $c seed $s ($(grep -o 'best cost [^ ]*' "$dir.log"))"
 }
 export -f run_one
-export OUT OPT
+export OUT OPT ITERATIONS
 
 if [[ -z "${SKIP_RUNS:-}" ]]; then
   for pair in $PAIRS; do
@@ -58,14 +61,7 @@ pairs=()
 for pair in $PAIRS; do
   pairs+=(--pair "$pair")
 done
+# The comparison (printed, and written into $DOCS/morphology.md) and the pictures: the bodies found beside the
+# file's, a strip of the best fixed and free runs, a GIF of the best free one (swim-gui's render).
 nice java -jar "$JARS/swim-report.jar" morphology --runs "$OUT" "${pairs[@]}" --docs "$DOCS"
-
-if [[ -z "${NO_GIF:-}" ]]; then # the evolved bodies swimming (the best seed of each free-body character)
-  for pair in $PAIRS; do
-    free=${pair#*:}
-    best=$(java -jar "$JARS/swim-report.jar" best "$OUT/${free}_default")
-    nice java -jar "$JARS/swim-gui.jar" render "$free" "$best/params.csv" --out "$DOCS/images/morphology-$free.gif" \
-      --width 480 --height 270 --fps 10
-  done
-fi
 echo "total: $(( $(date +%s) - start )) s"

@@ -122,21 +122,25 @@ public final class MorphologyReport {
         .append(Numbers.format(free.summary(Evaluation::meanSpeed).median())).append(" | ")
         .append(Numbers.format(fixed.summary(Evaluation::finalX).median())).append(" | ")
         .append(Numbers.format(free.summary(Evaluation::finalX).median())).append(" |\n\n");
-    List<Long> penalised = new ArrayList<>();
-    for (SeedRun r : free.runs()) {
-      penalised.add(RunFacts.read(r.dir()).penalised);
-    }
     md.append(String.format(Locale.ROOT, "**The free body has the lower cost in %d of %d seeds**: median %s against "
-            + "%s (%s), median energy %s N·m against %s (%s). Penalised evaluations of `%s` (impossible bodies "
-            + "and blow-ups) per run: %s of %d.%n%n",
+            + "%s (%s), median energy %s N·m against %s (%s). Penalised evaluations per run (impossible bodies "
+            + "and blow-ups together): `%s` %s of %d, `%s` %s of %d.%n%n",
         wins, n, Numbers.format(bc1.median()), Numbers.format(fc1.median()), change(bc1.median(), fc1.median()),
         Numbers.format(be.median()), Numbers.format(fe.median()), change(be.median(), fe.median()), pair.free(),
-        penalised.stream().map(String::valueOf).reduce((x, y) -> x + ", " + y).orElse("-"), bf.evaluations));
+        penalised(free), bf.evaluations, pair.fixed(), penalised(fixed), ff.evaluations));
     md.append(bodies(bc, free));
     if (pictures) {
       md.append(pictures(pair, fixed, free, bc));
     }
     return md.toString();
+  }
+
+  private static String penalised(RunGroup g) throws IOException {
+    List<String> p = new ArrayList<>();
+    for (SeedRun r : g.runs()) {
+      p.add(Long.toString(RunFacts.read(r.dir()).penalised));
+    }
+    return String.join(", ", p);
   }
 
   private static String seeds(RunGroup a, RunGroup b) {
@@ -180,11 +184,16 @@ public final class MorphologyReport {
 
   private static void row(StringBuilder md, String label, double file, List<BodyPlan> plans,
       ToDoubleFunction<BodyPlan> what) {
-    md.append("| ").append(label).append(" | ").append(Numbers.format(file)).append(" |");
+    md.append("| ").append(label).append(" | ").append(total(file)).append(" |");
     for (BodyPlan p : plans) {
-      md.append(" ").append(Numbers.format(what.applyAsDouble(p))).append(" |");
+      md.append(" ").append(total(what.applyAsDouble(p))).append(" |");
     }
     md.append("\n");
+  }
+
+  /** A total, to 6 significant digits (held totals must read as held). */
+  private static String total(double v) {
+    return String.format(Locale.ROOT, "%.6g", v);
   }
 
   private String pictures(Pair pair, RunGroup fixed, RunGroup free, CharacterSpec c) throws IOException {

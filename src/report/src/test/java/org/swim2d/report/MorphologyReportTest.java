@@ -60,10 +60,10 @@ class MorphologyReportTest {
         + "(-25.0 %), median energy 600.0 N·m against 700.0 (-14.3 %)"), doc);
     assertTrue(doc.contains("| 2 | 7.000 | 7.500 |"), doc);
     assertTrue(doc.contains("| 3 | 9.000 | **5.000** |"), doc);
-    assertTrue(doc.contains("per run: 1, 2, 3 of 2101"), doc);
+    assertTrue(doc.contains("`tadpoleBody` 1, 2, 3 of 2101, `tadpoleEnergy` 1, 2, 3 of 2101"), doc);
     // Seed 1 is the file's body; seeds 2 and 3 are 30 % more of everything, rescaled to the area: the file's too.
     assertTrue(doc.contains("| `body.tail1.length` | 0.500 | 0.500 | 0.500 | 0.500 |"), doc);
-    assertTrue(doc.contains("| total area (m²) | 0.325 | 0.325 | 0.325 | 0.325 |"), doc);
+    assertTrue(doc.contains("| total area (m²) | 0.325000 | 0.325000 | 0.325000 | 0.325000 |"), doc);
   }
 
   @Test
