@@ -9,7 +9,7 @@
 # then evaluates every run, prints the comparison and writes it into docs/morphology.md (between its markers), with
 # the pictures in docs/images/ (swim-report morphology).
 #
-#   scripts/morphology.sh                  # everything: about 10 minutes on 2 quiet cores
+#   scripts/morphology.sh                  # everything: the runs took 651 s on 2 cores shared with other work
 #   SKIP_RUNS=1 scripts/morphology.sh      # only the comparison and pictures, from the runs already in $OUT
 #   SEEDS="1 2" JOBS=1 scripts/morphology.sh
 #   PAIRS=fishCruise:fishFin ITERATIONS=400 SEEDS="1 2" OUT=runs/morphology-long DOCS=runs/morphology-long/docs \

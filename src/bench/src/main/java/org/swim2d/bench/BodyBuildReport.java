@@ -48,9 +48,12 @@ public final class BodyBuildReport {
     double[] fixed = m.get("build/tadpoleEnergy");
     double[] free = m.get("build/tadpoleBody");
     double[] eval = m.get("evaluate/tadpoleBody");
-    if (fixed != null && free != null && eval != null) {
-      System.out.printf(Locale.ROOT, "building the free tail per evaluation costs %.1f us more than the fixed body: "
-          + "%.2f %% of an evaluation%n", free[0] - fixed[0], 100 * (free[0] - fixed[0]) / eval[0]);
+    double[] plan = m.get("plan/tadpoleBody");
+    if (fixed != null && free != null && eval != null && plan != null) {
+      System.out.printf(Locale.ROOT, "per evaluation: resolving the free tail %.1f us (%.3f %% of an evaluation); "
+              + "building its world %.1f us against %.1f us for the fixed body (difference %+.1f us, %+.2f %% of an "
+              + "evaluation, %+.0f B)%n", plan[0], 100 * plan[0] / eval[0], free[0], fixed[0], free[0] - fixed[0],
+          100 * (free[0] - fixed[0]) / eval[0], free[1] - fixed[1]);
     }
   }
 }

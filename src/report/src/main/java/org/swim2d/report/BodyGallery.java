@@ -72,12 +72,7 @@ public final class BodyGallery {
     BufferedImage img = new BufferedImage(width, top + rowHeight * rows.size(), BufferedImage.TYPE_INT_RGB);
     Graphics2D g = img.createGraphics();
     g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-    g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-    g.setColor(Color.WHITE);
-    g.fillRect(0, 0, width, top);
-    g.setColor(Color.BLACK);
-    g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 14));
-    g.drawString(title, 8, 19);
+    SceneStrip.titleBand(g, title, width, top);
     for (int k = 0; k < rows.size(); k++) {
       Row r = rows.get(k);
       int y0 = top + k * rowHeight;

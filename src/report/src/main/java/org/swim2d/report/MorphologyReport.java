@@ -91,10 +91,11 @@ public final class MorphologyReport {
     StringBuilder md = new StringBuilder();
     md.append("### ").append(pair.free()).append(" against ").append(pair.fixed()).append("\n\n");
     md.append(String.format(Locale.ROOT, "Experiment: %s. `%s`: %d parameters, `%s`: %d (%s). Budget: %d "
-            + "evaluations a run for `%s`, %d for `%s` (population %d, %d iterations); search `%s`; seeds %s.%n%n",
+            + "evaluations a run for `%s` (population %d, %d iterations), %d for `%s` (population %d, %d "
+            + "iterations); search `%s`; seeds %s.%n%n",
         e.description(), pair.fixed(), fc.layout().size(), pair.free(), bc.layout().size(),
-        String.join(", ", bc.morphology().names()), ff.evaluations, pair.fixed(), bf.evaluations, pair.free(),
-        e.population(), e.iterations(), bf.strategy, seeds(fixed, free)));
+        String.join(", ", bc.morphology().names()), ff.evaluations, pair.fixed(), ff.population, ff.iterations,
+        bf.evaluations, pair.free(), bf.population, bf.iterations, bf.strategy, seeds(fixed, free)));
     md.append("| seed | cost, fixed body | cost, free body | energy (N·m), fixed | energy, free | mean speed (m/s), "
         + "fixed | mean speed, free | final x (m), fixed | final x, free |\n");
     md.append("|---|---|---|---|---|---|---|---|---|\n");
@@ -249,13 +250,18 @@ public final class MorphologyReport {
         java.nio.file.StandardCopyOption.ATOMIC_MOVE);
   }
 
-  /** What run.json says about a run's budget and search (tolerant of older and newer files). */
-  record RunFacts(long evaluations, long penalised, String strategy) {
+  /**
+   * What run.json says about a run's budget and search, as it was run (tolerant of older and newer files: -1 for
+   * what it does not say).
+   */
+  record RunFacts(long evaluations, long penalised, String strategy, long population, long iterations) {
     static RunFacts read(Path dir) throws IOException {
       JsonNode n = JSON.readTree(dir.resolve("run.json").toFile());
       return new RunFacts(n.path("outcome").path("evaluations").asLong(-1),
           n.path("outcome").path("penalisedEvaluations").asLong(-1),
-          n.path("settings").path("strategy").asText("COMMONS").toLowerCase(Locale.ROOT));
+          n.path("settings").path("strategy").asText("COMMONS").toLowerCase(Locale.ROOT),
+          n.path("outcome").path("restarts").path(0).path("population").asLong(-1),
+          n.path("settings").path("iterations").asLong(-1));
     }
   }
 }

@@ -80,12 +80,7 @@ public final class SceneStrip {
     int top = 26;
     BufferedImage strip = new BufferedImage(width, top + height * times.length, BufferedImage.TYPE_INT_RGB);
     Graphics2D g = strip.createGraphics();
-    g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-    g.setColor(Color.WHITE);
-    g.fillRect(0, 0, width, top);
-    g.setColor(Color.BLACK);
-    g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 14));
-    g.drawString(title, 8, 18);
+    titleBand(g, title, width, top);
     for (int k = 0; k < times.length; k++) {
       long target = Episode.stepsFor(times[k], sim.episode().dt());
       while (sim.episode().steps() < target && sim.step()) {
@@ -109,6 +104,16 @@ public final class SceneStrip {
     g.dispose();
     Files.createDirectories(file.toAbsolutePath().getParent());
     ImageIO.write(strip, "png", file.toFile());
+  }
+
+  /** The white band with the figure's title at the top of a picture (shared by the report's pictures). */
+  static void titleBand(Graphics2D g, String title, int width, int top) {
+    g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+    g.setColor(Color.WHITE);
+    g.fillRect(0, 0, width, top);
+    g.setColor(Color.BLACK);
+    g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 14));
+    g.drawString(title, 8, 18);
   }
 
   /** Pixels at the top of a snapshot taken by its captions: the time line and one line per part. */

@@ -33,8 +33,9 @@ class MorphologyReportTest {
       x[c.morphologyIndex(k)] = bodyValue;
     }
     ParameterFile.write(dir.resolve("params.csv"), c.layout(), x, Map.of("character", character));
-    Files.writeString(dir.resolve("run.json"), "{\"settings\": {\"strategy\": \"COMMONS\"}, \"outcome\": "
-        + "{\"evaluations\": 2101, \"penalisedEvaluations\": " + seed + "}}");
+    Files.writeString(dir.resolve("run.json"), "{\"settings\": {\"strategy\": \"COMMONS\", \"iterations\": 150},"
+        + " \"outcome\": {\"evaluations\": 2101, \"penalisedEvaluations\": " + seed
+        + ", \"restarts\": [{\"population\": 14}]}}");
   }
 
   @Test
@@ -61,6 +62,8 @@ class MorphologyReportTest {
     assertTrue(doc.contains("| 2 | 7.000 | 7.500 |"), doc);
     assertTrue(doc.contains("| 3 | 9.000 | **5.000** |"), doc);
     assertTrue(doc.contains("`tadpoleBody` 1, 2, 3 of 2101, `tadpoleEnergy` 1, 2, 3 of 2101"), doc);
+    assertTrue(doc.contains("Budget: 2101 evaluations a run for `tadpoleEnergy` (population 14, 150 iterations), "
+        + "2101 for `tadpoleBody` (population 14, 150 iterations); search `commons`; seeds 1, 2, 3."), doc);
     // Seed 1 is the file's body; seeds 2 and 3 are 30 % more of everything, rescaled to the area: the file's too.
     assertTrue(doc.contains("| `body.tail1.length` | 0.500 | 0.500 | 0.500 | 0.500 |"), doc);
     assertTrue(doc.contains("| total area (m²) | 0.325000 | 0.325000 | 0.325000 | 0.325000 |"), doc);

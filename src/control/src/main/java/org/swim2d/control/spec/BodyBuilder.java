@@ -459,12 +459,11 @@ final class BodyBuilder {
   }
 
   static int bodyIndex(List<BodySpec> bodies, String name) {
-    for (int i = 0; i < bodies.size(); i++) {
-      if (bodies.get(i).name().equals(name)) {
-        return i;
-      }
+    int i = BodyPlan.indexOf(bodies, name);
+    if (i < 0) {
+      throw new IllegalArgumentException("no body '" + name + "'");
     }
-    throw new IllegalArgumentException("no body '" + name + "'");
+    return i;
   }
 
   static int jointIndex(List<JointSpec> joints, String name) {

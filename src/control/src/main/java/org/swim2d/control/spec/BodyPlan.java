@@ -50,6 +50,11 @@ public record BodyPlan(List<BodySpec> bodies, List<JointSpec> joints, double[] v
   }
 
   public int bodyIndex(String name) {
+    return indexOf(bodies, name);
+  }
+
+  /** Index of the body named {@code name} in {@code bodies}, or -1. */
+  public static int indexOf(List<BodySpec> bodies, String name) {
     for (int i = 0; i < bodies.size(); i++) {
       if (bodies.get(i).name().equals(name)) {
         return i;

@@ -72,12 +72,7 @@ public record CharacterSpec(
   }
 
   public int bodyIndex(String name) {
-    for (int i = 0; i < bodies.size(); i++) {
-      if (bodies.get(i).name().equals(name)) {
-        return i;
-      }
-    }
-    return -1;
+    return BodyPlan.indexOf(bodies, name);
   }
 
   public int jointIndex(String name) {
