@@ -222,7 +222,7 @@ public final class MorphologyReport {
 
     String gif = "morphology-" + pair.free() + ".gif";
     int status = RenderCommand.run(pair.free(), b.params().toString(), "--out", images.resolve(gif).toString(),
-        "--width", "480", "--height", "240", "--fps", "8");
+        "--width", "480", "--height", "200", "--fps", "8", "--no-hud");
     if (status != 0) {
       throw new IOException("render " + gif + " failed with status " + status);
     }
