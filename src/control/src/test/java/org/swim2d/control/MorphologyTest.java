@@ -270,7 +270,7 @@ class MorphologyTest {
         () -> c.bodyPlan(vector(c, 0, 30, 0, 0, 0, 0, 0, 0)));
     assertEquals(1, e.slot());
     assertTrue(e.getMessage().matches("body\\.tail1\\.width: 1\\.06\\d* is outside its bounds \\[0\\.02, 0\\.3\\]"
-        + " once the total area is held"), e.getMessage());
+        + " once the total area is held \\(every free size times 0\\.34\\d*\\)"), e.getMessage());
 
     CharacterSpec fin = TestCharacters.load("fishFin");
     // The upper lobe's rear tip (vertex 2) pulled in front of its front tip: a dent at vertex 1.

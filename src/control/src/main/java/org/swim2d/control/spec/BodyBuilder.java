@@ -95,8 +95,9 @@ final class BodyBuilder {
     }
     Morphology.Hold hold = morphology.hold();
     boolean normalised = hold != null && hold.method() == Morphology.Method.NORMALISE;
+    double c = 1;
     if (normalised) {
-      double c = normalisingFactor(v, hold);
+      c = normalisingFactor(v, hold);
       for (int k = 0; k < n; k++) {
         if (scalable[k]) {
           v[k] *= c;
@@ -108,7 +109,8 @@ final class BodyBuilder {
       if (!s.inBounds(v[k])) {
         throw new ImpossibleBodyException(k, s.name(), BodySlot.format(v[k]) + " is outside its bounds "
             + s.bounds() + (normalised && scalable[k] ? " once the total " + hold.quantity().key() + " is held"
-                : ""));
+                + " (every free " + (s.kind() == BodySlot.Kind.DENSITY ? "density" : "size") + " times "
+                + BodySlot.format(c) + ")" : ""));
       }
     }
     Outlines o = outlines(v);

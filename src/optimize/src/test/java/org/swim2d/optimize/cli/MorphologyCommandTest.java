@@ -97,7 +97,7 @@ class MorphologyCommandTest {
     assertEquals(2, r.status(), r.toString());
     assertEquals(1, r.err().lines().count(), r.toString());
     assertTrue(r.err().strip().matches("swim-optimize: " + java.util.regex.Pattern.quote(params + ":" + line)
-        + ": body\\.tail1\\.width: 1\\.06\\d* is outside its bounds \\[0\\.02, 0\\.3\\] once the total area is held"),
+        + ": body\\.tail1\\.width: 1\\.06\\d* is outside its bounds \\[0\\.02, 0\\.3\\] once the total area is held \\(every free size times 0\\.34\\d*\\)"),
         r.toString());
     assertEquals("", r.out());
     assertFalse(Files.exists(trace), "nothing written");
