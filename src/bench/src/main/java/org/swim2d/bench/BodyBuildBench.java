@@ -55,7 +55,9 @@ public class BodyBuildBench {
   public void setUp() {
     CharacterLibrary library = CharacterLibrary.locate();
     spec = library.load(character);
-    Path stroke = library.folder().toAbsolutePath().getParent().resolve("params/tadpole.csv");
+    // The tadpole's stroke from the checkout's params/ (-Dswim2d.root, else the working directory), as BenchCase.
+    Path stroke = Path.of(System.getProperty("swim2d.root", "")).toAbsolutePath().normalize()
+        .resolve("params/tadpole.csv");
     double[] s = ParameterFile.read(stroke, library.load("tadpole").layout()).toArray();
     x = Arrays.copyOf(s, spec.layout().size());
     for (int k = 0; k < spec.morphology().slots().size(); k++) {
