@@ -36,9 +36,9 @@ import org.swim2d.optimize.search.RestartResult;
  *   <li>{@code run.json}: {@link RunInfo}: written when the run starts (status running), after each completed
  *       restart, and at the end; it holds every restart's result so {@code --resume} can skip the completed
  *       ones;
- *   <li>{@code state/restart-K.json}: while restart K of the default engine runs, its whole state after its
- *       last complete generation ({@link RestartState}), from which {@code --resume} continues; removed when
- *       the restart completes;
+ *   <li>{@code state/restart-K.0.json} and {@code .1.json}: while restart K of the default engine runs, its
+ *       whole state after its last two complete generations ({@link RestartState}, written in turn), from
+ *       which {@code --resume} continues; removed when the restart completes;
  *   <li>{@code convergence.png}: {@link ConvergencePlot}.
  * </ul>
  *
@@ -64,10 +64,11 @@ public final class RunDirectory {
   private static final ObjectMapper JSON = new ObjectMapper()
       .enable(SerializationFeature.INDENT_OUTPUT)
       .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES); // later versions may add fields
-  /** Checkpoints are read back by this version only: every field must be there and known. */
+  /** Checkpoints are read back by this version only: every field must be there, and nothing after the object. */
   private static final ObjectMapper STATE_JSON = new ObjectMapper()
       .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-      .enable(DeserializationFeature.FAIL_ON_MISSING_CREATOR_PROPERTIES);
+      .enable(DeserializationFeature.FAIL_ON_MISSING_CREATOR_PROPERTIES)
+      .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
 
   private final Path folder;
 
@@ -173,20 +174,39 @@ public final class RunDirectory {
     return new HistoryLog(file(HISTORY));
   }
 
-  /** state/restart-K.json: the checkpoint of a restart after a complete generation. */
+  /**
+   * The checkpoint of a restart after a complete generation g, into {@code state/restart-K.<g mod 2>.json}: two
+   * slots written in turn, in place, so the other slot always holds the generation before. A write cut off by a
+   * kill leaves a slot that does not parse, and {@link #readStates} takes the other one. No rename and no flush to
+   * the disk: a checkpoint after every generation must cost far less than the generation (docs/performance.md).
+   */
   public void writeState(RestartState state) {
+    byte[] bytes;
     try {
-      AtomicFiles.replaceBytes(stateFile(state.restart()),
-          STATE_JSON.writeValueAsBytes(new Checkpoint(STATE_FORMAT, state)));
+      bytes = STATE_JSON.writeValueAsBytes(new Checkpoint(STATE_FORMAT, state));
     } catch (JsonProcessingException e) {
       throw new UncheckedIOException(e);
+    }
+    Path slot = stateSlot(state.restart(), (int) (state.engine().iteration() % 2));
+    try {
+      Files.createDirectories(slot.getParent());
+      try (FileChannel channel = FileChannel.open(slot, StandardOpenOption.CREATE, StandardOpenOption.WRITE,
+          StandardOpenOption.TRUNCATE_EXISTING)) {
+        java.nio.ByteBuffer buffer = java.nio.ByteBuffer.wrap(bytes);
+        while (buffer.hasRemaining()) {
+          channel.write(buffer);
+        }
+      }
+    } catch (IOException e) {
+      throw new UncheckedIOException(slot + ": cannot write the checkpoint (" + e.getMessage() + ")", e);
     }
   }
 
   /** Removes the checkpoint of a completed restart (and the state folder once it is empty). */
   public void deleteState(int restart) {
     try {
-      Files.deleteIfExists(stateFile(restart));
+      Files.deleteIfExists(stateSlot(restart, 0));
+      Files.deleteIfExists(stateSlot(restart, 1));
       Path dir = file(STATE);
       if (Files.isDirectory(dir)) {
         try (var left = Files.list(dir)) {
@@ -201,40 +221,67 @@ public final class RunDirectory {
   }
 
   /**
-   * The checkpoints of an earlier run, by restart; an {@link InputException} naming the file if one is damaged
-   * or belongs to something else. Temporary files of an interrupted write are ignored.
+   * The checkpoints of an earlier run, by restart: of each restart's two slots the later generation that reads
+   * back whole. A slot a kill cut off (it ends early, or is empty) is passed over; an {@link InputException} names
+   * a slot that is damaged otherwise (unless the other slot reads), or holds another restart's state or another
+   * format.
    */
   public static List<RestartState> readStates(Path folder) {
     Path dir = folder.resolve(STATE);
     if (!Files.isDirectory(dir)) {
       return List.of();
     }
-    List<Path> files;
+    java.util.Map<Integer, List<Path>> slots = new java.util.TreeMap<>();
     try (var list = Files.list(dir)) {
-      files = list.filter(p -> p.getFileName().toString().matches("restart-\\d+\\.json")).sorted().toList();
+      list.forEach(p -> {
+        var m = java.util.regex.Pattern.compile("restart-(\\d+)\\.([01])\\.json").matcher(p.getFileName().toString());
+        if (m.matches()) {
+          slots.computeIfAbsent(Integer.parseInt(m.group(1)), k -> new java.util.ArrayList<>()).add(p);
+        }
+      });
     } catch (IOException e) {
       throw new InputException(dir + ": cannot list (" + e.getMessage() + ")");
     }
     List<RestartState> states = new java.util.ArrayList<>();
-    for (Path f : files) {
-      try {
-        Checkpoint c = STATE_JSON.readValue(Files.readAllBytes(f), Checkpoint.class);
+    slots.forEach((restart, files) -> {
+      RestartState newest = null;
+      String damage = null;
+      for (Path f : files.stream().sorted().toList()) {
+        Checkpoint c;
+        try {
+          byte[] bytes = Files.readAllBytes(f);
+          if (bytes.length == 0) {
+            continue; // truncated for a write that a kill stopped before it began
+          }
+          c = STATE_JSON.readValue(bytes, Checkpoint.class);
+        } catch (com.fasterxml.jackson.core.io.JsonEOFException cutOff) {
+          continue; // a write stopped half-way by a kill: the other slot has the generation before
+        } catch (IOException | IllegalArgumentException e) {
+          damage = f + ": damaged checkpoint (" + firstLine(e.getMessage()) + ")";
+          continue;
+        }
         if (c == null || !STATE_FORMAT.equals(c.format()) || c.restart() == null) {
           throw new InputException(f + ": not a swim2d checkpoint (format " + STATE_FORMAT + ")");
         }
-        if (!f.getFileName().toString().equals("restart-" + c.restart().restart() + ".json")) {
+        if (c.restart().restart() != restart) {
           throw new InputException(f + ": holds restart " + c.restart().restart());
         }
-        states.add(c.restart());
-      } catch (IOException | IllegalArgumentException e) {
-        throw new InputException(f + ": damaged checkpoint (" + firstLine(e.getMessage()) + ")");
+        if (newest == null || c.restart().engine().iteration() > newest.engine().iteration()) {
+          newest = c.restart();
+        }
       }
-    }
+      if (damage != null && (newest == null || files.size() == 1)) {
+        throw new InputException(damage);
+      }
+      if (newest != null) { // none when the only write so far was cut off: the restart starts from its seed
+        states.add(newest);
+      }
+    });
     return states;
   }
 
-  private Path stateFile(int restart) {
-    return file(STATE).resolve("restart-" + restart + ".json");
+  private Path stateSlot(int restart, int slot) {
+    return file(STATE).resolve("restart-" + restart + "." + slot + ".json");
   }
 
   public void writeRunInfo(RunInfo info) {

@@ -19,7 +19,8 @@ import org.swim2d.optimize.search.StopReason;
 /**
  * Keeps a run folder a checkpoint of the search it watches, so a run killed at any moment resumes from the last
  * complete generation: run.json when the run starts (status running), a flushed history.csv row and the
- * restart's state file after every generation (in that order), params.csv and run.json after every completed
+ * restart's state file after every generation (in that order; the state on a thread of its own,
+ * {@link CheckpointWriter}), params.csv and run.json after every completed
  * restart (and run.json's progress at most once a second), and everything at the end ({@link #finish}). The
  * command line and the GUI's Optimize panel both run through here, so their folders are the same.
  *
@@ -38,6 +39,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
   private final Map<Integer, RestartResult> running = new TreeMap<>();
   private final List<GenerationStats> rows;
   private final HistoryLog log;
+  private final CheckpointWriter checkpoints;
   private long lastProgress = System.nanoTime();
 
   /**
@@ -61,6 +63,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
       running.put(s.restart(), progress(s));
     }
     this.log = dir.openHistory(sorted(rows));
+    this.checkpoints = new CheckpointWriter(dir);
     writeRunInfo(RunOutcome.RUNNING);
   }
 
@@ -80,7 +83,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
 
   @Override
   public void onCheckpoint(RestartState state) {
-    dir.writeState(state);
+    checkpoints.offer(state);
     running.put(state.restart(), progress(state));
     if (System.nanoTime() - lastProgress >= PROGRESS_NANOS) {
       writeRunInfo(RunOutcome.RUNNING);
@@ -97,6 +100,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     SearchResult so = new SearchResult(done, true);
     dir.writeParams(record.character().layout(), so.bestVector(), record.metadata(so.bestCost()));
     writeRunInfo(RunOutcome.RUNNING);
+    checkpoints.drain(); // its last state must not land after the removal
     dir.deleteState(r.restart());
   }
 
@@ -107,6 +111,8 @@ public final class RunJournal implements SearchListener, AutoCloseable {
    */
   public EpisodeResult finish(SearchResult result, String plotTitle) {
     log.close();
+    checkpoints.drain();
+    checkpoints.close();
     EpisodeResult best = null;
     Map<String, Double> terms = Map.of();
     if (result.best().isPresent()) {
@@ -134,6 +140,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
   @Override
   public void close() {
     log.close();
+    checkpoints.close();
   }
 
   private void writeRunInfo(String status) {

@@ -66,7 +66,8 @@ class BadInputTest {
       Files.writeString(json, mapper.writeValueAsString(tree));
     }
     Files.createDirectories(inputs.resolve("damaged/state"));
-    Files.writeString(inputs.resolve("damaged/state/restart-0.json"), "{\"format\" : \"swim2d-checkpoint/1\", ");
+    Files.writeString(inputs.resolve("damaged/state/restart-0.1.json"),
+        "{\"format\" : \"swim2d-checkpoint/1\", \"restart\" : \"seventeen\"}");
     HansenCma other = new HansenCma(CmaParameters.of(7, 5, 2), CmaOptions.original(2, 1e-10), new double[7], 0.2,
         true, new JavaRandom(3));
     other.updateDistribution(new double[] {other.samplePopulation().length, 1, 2, 3, 4});
@@ -130,7 +131,7 @@ class BadInputTest {
         Arguments.of("paddle --out {in}/afile", "afile: exists and is not a folder"),
         Arguments.of("--resume {in}/notarun", "notarun/run.json: file not found"),
         Arguments.of("--resume {in}/oldrun", "oldrun/run.json: not a swim2d run record"),
-        Arguments.of("--resume {in}/damaged", "damaged/state/restart-0.json: damaged checkpoint"),
+        Arguments.of("--resume {in}/damaged", "damaged/state/restart-0.1.json: damaged checkpoint"),
         Arguments.of("--resume {in}/foreign", "checkpoint of restart 0 has population 5, these settings give 9"),
         Arguments.of("--resume {in}/missing", "missing: not a folder"),
         Arguments.of("paddle --resume {in}/oldrun", "only --threads and --quiet may be given with it"),

@@ -225,4 +225,35 @@ class RunDirectoryTest {
     return rows.stream().map(g -> List.<Object>of(g.restart(), g.generation(), g.evaluations(), g.best(),
         g.median(), g.sigma())).toList();
   }
+
+  @Test
+  void aCheckpointCutOffByAKillFallsBackToTheSlotOfTheGenerationBefore() throws IOException {
+    RunDirectory run = RunDirectory.create(dir.resolve("k"));
+    org.swim2d.optimize.search.CmaParameters p = org.swim2d.optimize.search.CmaParameters.of(5, 8, 20);
+    org.swim2d.optimize.search.HansenCma cma = new org.swim2d.optimize.search.HansenCma(p,
+        org.swim2d.optimize.search.CmaOptions.original(20, 0), new double[5], 0.2, true,
+        new org.swim2d.optimize.search.JavaRandom(2));
+    List<org.swim2d.optimize.search.RestartState> written = new java.util.ArrayList<>();
+    for (int g = 1; g <= 6; g++) {
+      double[][] x = cma.samplePopulation();
+      cma.updateDistribution(java.util.Arrays.stream(x).mapToDouble(v -> SPHERE.cost(v)).toArray());
+      org.swim2d.optimize.search.RestartState s = new org.swim2d.optimize.search.RestartState(0, 2, 8, cma.state(), 0);
+      run.writeState(s);
+      written.add(s);
+    }
+    assertEquals(List.of(written.get(5)), RunDirectory.readStates(run.folder()), "the newer of the two slots");
+    Path slot6 = run.file("state/restart-0.0.json");
+    byte[] whole = Files.readAllBytes(slot6);
+    Files.write(slot6, java.util.Arrays.copyOf(whole, whole.length / 2)); // a kill in the middle of the write
+    assertEquals(List.of(written.get(4)), RunDirectory.readStates(run.folder()));
+    Files.write(slot6, new byte[0]); // a kill between truncating and writing
+    assertEquals(List.of(written.get(4)), RunDirectory.readStates(run.folder()));
+    Files.delete(run.file("state/restart-0.1.json"));
+    assertEquals(List.of(), RunDirectory.readStates(run.folder()), "the first write cut off: start from the seed");
+    Files.writeString(slot6, "{\"format\" : \"swim2d-checkpoint/1\", \"restart\" : 3 }");
+    InputException e = assertThrows(InputException.class, () -> RunDirectory.readStates(run.folder()));
+    assertTrue(e.getMessage().contains("restart-0.0.json: damaged checkpoint"), e.getMessage());
+    run.deleteState(0);
+    assertFalse(Files.exists(run.file("state")));
+  }
 }
