@@ -36,8 +36,8 @@ import picocli.CommandLine;
     versionProvider = VersionInfo.class,
     sortOptions = false,
     usageHelpAutoWidth = true,
-    subcommands = {EvaluateCommand.class, ListCommand.class},
-    synopsisSubcommandLabel = "[evaluate | list]",
+    subcommands = {EvaluateCommand.class, ListCommand.class, SweepCommand.class, CollectCommand.class},
+    synopsisSubcommandLabel = "[evaluate | list | sweep | collect]",
     description = {
       "Optimizes the controller of a 2-D swimmer with CMA-ES (Humberston 2011, paper eq. 9 as the cost).",
       "",
@@ -69,6 +69,8 @@ import picocli.CommandLine;
       "      continue an interrupted run",
       "  swim-optimize evaluate tadpole params/tadpole.csv --json",
       "  swim-optimize list",
+      "  swim-optimize sweep sweeps/example.json --out runs/example && swim-optimize collect runs/example",
+      "      a study of many runs (docs/sweeps.md)",
       "",
       "Exit status: 0 ok, 1 internal error, 2 bad input (nothing written), 130 interrupted.",
       "File formats: docs/formats.md; the optimizer: docs/optimizer.md."})

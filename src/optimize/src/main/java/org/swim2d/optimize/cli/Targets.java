@@ -37,7 +37,7 @@ final class Targets {
   static List<Target> parse(CharacterLibrary library, List<String> words, Set<Legacy> legacy) {
     if (words == null || words.isEmpty()) {
       throw new InputException("name a character to optimize (valid: " + String.join(", ", library.ids())
-          + "), or a command: evaluate, list");
+          + "), or a command: evaluate, list, sweep, collect");
     }
     List<Target> out = new ArrayList<>();
     CharacterSpec current = null;

@@ -1,5 +1,6 @@
 package org.swim2d.optimize.run;
 
+import java.awt.Color;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.util.List;
@@ -15,8 +16,9 @@ import org.knowm.xchart.style.markers.SeriesMarkers;
 import org.swim2d.optimize.search.GenerationStats;
 
 /**
- * convergence.png: best-so-far cost against evaluations, one line per restart, on a log axis when every
- * cost is positive (costs fall by decades). Rendered off screen with XChart, so it needs no display.
+ * convergence.png: best-so-far cost against each restart's evaluations, one line per restart, on the axes of
+ * {@link ChartAxes} (a log cost axis with every decade labelled when the costs fall by a decade or more,
+ * evaluations on round ticks). Rendered off screen with XChart, so it needs no display.
  */
 public final class ConvergencePlot {
   public static final int WIDTH = 800;
@@ -27,22 +29,25 @@ public final class ConvergencePlot {
   public static XYChart chart(List<GenerationStats> rows, String title) {
     XYChart chart = new XYChartBuilder().width(WIDTH).height(HEIGHT).title(title)
         .xAxisTitle("evaluations").yAxisTitle("best cost so far").build();
-    chart.getStyler().setLegendPosition(Styler.LegendPosition.InsideNE).setMarkerSize(0).setAntiAlias(true);
+    chart.getStyler().setLegendPosition(Styler.LegendPosition.InsideNE).setMarkerSize(0).setAntiAlias(true)
+        .setChartBackgroundColor(Color.WHITE);
     Map<Integer, List<GenerationStats>> byRestart =
         rows.stream().collect(Collectors.groupingBy(GenerationStats::restart, TreeMap::new, Collectors.toList()));
-    boolean positive = !rows.isEmpty() && rows.stream().allMatch(g -> g.best() > 0);
-    chart.getStyler().setYAxisLogarithmic(positive);
     if (byRestart.isEmpty()) {
       // XChart cannot draw a chart without series; a run cancelled at once still gets a (flat) picture.
-      chart.getStyler().setYAxisLogarithmic(false);
       chart.addSeries("no evaluations", new double[] {0}, new double[] {0}).setMarker(SeriesMarkers.NONE);
+      return chart;
     }
     byRestart.forEach((restart, list) -> {
       double[] x = list.stream().mapToDouble(GenerationStats::evaluations).toArray();
       double[] y = list.stream().mapToDouble(GenerationStats::best).toArray();
       XYSeries s = chart.addSeries("restart " + restart, x, y);
-      s.setMarker(SeriesMarkers.NONE);
+      s.setMarker(SeriesMarkers.NONE).setLineWidth(2f);
     });
+    chart.getStyler().setLegendVisible(byRestart.size() > 1);
+    ChartAxes.cost(chart.getStyler(), rows.stream().mapToDouble(GenerationStats::best).min().orElse(0),
+        rows.stream().mapToDouble(GenerationStats::best).max().orElse(0));
+    ChartAxes.evaluations(chart.getStyler(), rows.stream().mapToDouble(GenerationStats::evaluations).max().orElse(1));
     return chart;
   }
 

@@ -1,0 +1,169 @@
+package org.swim2d.optimize.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.Callable;
+import org.swim2d.control.InputException;
+import org.swim2d.control.spec.CharacterLibrary;
+import org.swim2d.optimize.search.SearchSettings;
+import org.swim2d.optimize.sweep.SweepFolder;
+import org.swim2d.optimize.sweep.SweepKey;
+import org.swim2d.optimize.sweep.SweepSpec;
+import org.swim2d.optimize.sweep.SweepTask;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code sweep SPEC.json [--list | --tasks | --out DIR [--task I|auto]]}: a study of many runs (docs/sweeps.md).
+ * Every task is one call of the optimize command into its own run folder under DIR; {@code --task} runs one (a
+ * job array's element), without it every task not yet completed runs here, one child JVM per task.
+ */
+@Command(
+    name = "sweep",
+    mixinStandardHelpOptions = true,
+    versionProvider = VersionInfo.class,
+    sortOptions = false,
+    usageHelpAutoWidth = true,
+    description = {
+      "Runs a study of many optimizations: the tasks of a sweep spec (docs/formats.md, docs/sweeps.md), each "
+          + "the optimize command into its own run folder DIR/<cell>/seed<S>/, then the replay of its best "
+          + "vector (eval.json).",
+      "",
+      "Without --task, every task not yet completed runs on this machine, as many at once as there are "
+          + "threads (one JVM each). A second call skips completed tasks, resumes interrupted ones "
+          + "(--resume) and starts the others afresh. DIR records the spec (sweep.json) and refuses another.",
+      "With --task I only task I runs, in this process: the element of a job array (--task auto reads "
+          + "SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX). Tasks write only their own folders, so any number "
+          + "may run at once on a shared filesystem; the results do not depend on how they are spread.",
+      "Then: swim-optimize collect DIR."
+    },
+    footer = {"", "Examples:",
+      "  swim-optimize sweep sweeps/example.json --list",
+      "  swim-optimize sweep sweeps/example.json --out runs/example",
+      "  swim-optimize sweep sweeps/example.json --tasks          # the job array's size",
+      "  swim-optimize sweep sweeps/example.json --out /shared/example --task auto",
+      "",
+      "Exit status: 0 every task completed, 1 a task failed, 2 bad input (nothing written), 130 interrupted."})
+final class SweepCommand implements Callable<Integer> {
+  @Spec CommandSpec spec;
+
+  @Parameters(index = "0", paramLabel = "SPEC.json", description = "The sweep spec (docs/formats.md).")
+  Path specFile;
+
+  @Option(names = "--list", description = "Print every task: ID, name and the optimize command it runs.")
+  boolean list;
+
+  @Option(names = "--tasks", description = "Print the number of tasks (a job array's size).")
+  boolean count;
+
+  @Option(names = "--out", paramLabel = "DIR", description = "The sweep folder: run the tasks into it.")
+  Path out;
+
+  @Option(names = "--task", paramLabel = "I|auto",
+      description = "Run task I only (0-based), or 'auto': I from SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX.")
+  String task;
+
+  @Option(names = "--threads", paramLabel = "T",
+      description = "Cores to use (default: all). Without --task: that many tasks at once, each with "
+          + "T / tasks threads; with --task: the task's --threads. Does not change results.")
+  Integer threads;
+
+  @Mixin DebugOption debug;
+
+  @Override
+  public Integer call() {
+    int modes = (list ? 1 : 0) + (count ? 1 : 0) + (out != null ? 1 : 0);
+    if (modes != 1) {
+      throw new ParameterException(spec.commandLine(), "give one of --list, --tasks and --out DIR");
+    }
+    if (task != null && out == null) {
+      throw new ParameterException(spec.commandLine(), "--task needs --out DIR");
+    }
+    int cores = threads == null ? SearchSettings.defaultThreads()
+        : SwimOptimize.range("--threads", threads, 1, SwimOptimize.MAX_THREADS);
+    Targets.existingFile("a sweep spec", specFile.toString());
+    SweepSpec sweep = SweepSpec.read(specFile, CharacterLibrary.locate(), planCheck());
+    PrintWriter o = spec.commandLine().getOut();
+    if (count) {
+      o.println(sweep.tasks().size());
+      return 0;
+    }
+    if (list) {
+      o.printf("sweep %s: %d tasks in %d cells (%s)%n", sweep.name(), sweep.tasks().size(), sweep.cells().size(),
+          sweep.file());
+      int width = sweep.tasks().stream().mapToInt(t -> t.name().length()).max().orElse(0);
+      int idWidth = Integer.toString(sweep.tasks().size() - 1).length();
+      for (SweepTask t : sweep.tasks()) {
+        o.printf("%" + idWidth + "d  %-" + width + "s  swim-optimize %s%n", t.id(), t.name(),
+            String.join(" ", t.optimizeArguments()));
+      }
+      return 0;
+    }
+    if (task != null) {
+      SweepTask t = sweep.task(taskIndex(task, System.getenv()));
+      SweepFolder.prepare(out, sweep);
+      return TaskRun.run(t, out, cores, o, spec.commandLine().getErr());
+    }
+    SweepFolder.prepare(out, sweep);
+    return new LocalSweep(sweep, specFile, out, cores, o).run();
+  }
+
+  /** The task of {@code --task}: a number, or {@code auto} from the scheduler's environment. */
+  static int taskIndex(String task, Map<String, String> env) {
+    String value = task;
+    String from = "--task";
+    if (task.equals("auto")) {
+      for (String var : List.of("SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX")) {
+        String v = env.get(var);
+        if (v != null && !v.isBlank()) {
+          value = v.trim();
+          from = var;
+          break;
+        }
+      }
+      if (value.equals("auto")) {
+        throw new InputException("--task auto: neither SLURM_ARRAY_TASK_ID (a Slurm job array) nor "
+            + "JOB_COMPLETION_INDEX (a Kubernetes Indexed Job) is set; give --task I");
+      }
+    }
+    try {
+      return Integer.parseInt(value);
+    } catch (NumberFormatException e) {
+      throw new InputException(from + " must be a task number or 'auto', was '" + value + "'");
+    }
+  }
+
+  /**
+   * Each cell checked by the optimize command's own planning (seeds do not change what it accepts), so a spec
+   * the optimizer would refuse is refused before anything runs.
+   */
+  static SweepSpec.TaskCheck planCheck() {
+    Set<Map<SweepKey, String>> checked = new HashSet<>();
+    return t -> {
+      Map<SweepKey, String> cell = new java.util.EnumMap<>(t.values());
+      cell.remove(SweepKey.SEED);
+      if (!checked.add(cell)) {
+        return;
+      }
+      List<String> args = new java.util.ArrayList<>(t.optimizeArguments());
+      args.addAll(List.of("--threads", "1", "--quiet"));
+      CommandLine cl = SwimOptimize.commandLine(System.out, System.err);
+      try {
+        cl.parseArgs(args.toArray(new String[0]));
+      } catch (ParameterException e) {
+        throw new InputException(SwimOptimize.oneLine(e.getMessage()));
+      }
+      Optimization.plan((SwimOptimize) cl.getCommand());
+    };
+  }
+}

@@ -1,0 +1,184 @@
+package org.swim2d.optimize.sweep;
+
+import com.opencsv.CSVWriterBuilder;
+import com.opencsv.ICSVWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.swim2d.optimize.io.AtomicFiles;
+import org.swim2d.optimize.io.Numbers;
+
+/**
+ * {@code collect DIR}: the results of every task of the sweep in DIR, gathered from the run folders alone into
+ * {@code results.csv} (one row per task), {@code summary.csv} and {@code summary.md} (one row per cell) and
+ * {@code figures/}. Tasks that are not completed keep their row, with their status and why.
+ *
+ * @param spec the sweep
+ * @param results one per task, by ID
+ * @param cells one per cell, in the order of their first task
+ */
+public record SweepCollection(SweepSpec spec, List<TaskResult> results, List<CellSummary> cells) {
+  public static final String RESULTS = "results.csv";
+  public static final String SUMMARY_CSV = "summary.csv";
+  public static final String SUMMARY_MD = "summary.md";
+  public static final String FIGURES = "figures";
+
+  /** Reads every task's folder under {@code dir}. */
+  public static SweepCollection read(SweepSpec spec, Path dir) {
+    List<TaskResult> results = spec.tasks().stream().map(t -> TaskResult.read(t, dir)).toList();
+    return new SweepCollection(spec, results, CellSummary.of(results));
+  }
+
+  /** The tasks that did not complete. */
+  public List<TaskResult> incomplete() {
+    return results.stream().filter(r -> !r.completed()).toList();
+  }
+
+  /** Writes results.csv, summary.csv, summary.md and the figures into {@code dir}; returns the figure files. */
+  public List<Path> write(Path dir) {
+    writeResults(dir.resolve(RESULTS));
+    writeSummary(dir.resolve(SUMMARY_CSV));
+    Map<String, String> figures = SweepFigures.write(dir.resolve(FIGURES), cells);
+    AtomicFiles.writeString(dir.resolve(SUMMARY_MD), markdown(figures));
+    return figures.keySet().stream().map(f -> dir.resolve(FIGURES).resolve(f)).toList();
+  }
+
+  /** results.csv's header: task, name, the axes, then {@link TaskResult#COLUMNS}. */
+  public List<String> header() {
+    List<String> h = new ArrayList<>(List.of("task", "name"));
+    h.addAll(spec.columns());
+    h.addAll(TaskResult.COLUMNS);
+    return h;
+  }
+
+  private void writeResults(Path file) {
+    List<String[]> rows = new ArrayList<>();
+    rows.add(header().toArray(new String[0]));
+    for (TaskResult r : results) {
+      List<String> row = new ArrayList<>(List.of(Integer.toString(r.task().id()), r.task().name()));
+      spec.columns().forEach(c -> row.add(r.task().columns().getOrDefault(c, "")));
+      TaskResult.COLUMNS.forEach(c -> row.add(r.values().get(c)));
+      rows.add(row.toArray(new String[0]));
+    }
+    csv(file, rows);
+  }
+
+  private void writeSummary(Path file) {
+    List<String> axes = spec.columns().stream().filter(c -> !c.equals("seed")).toList();
+    List<String> header = new ArrayList<>(List.of("cell", "label"));
+    header.addAll(axes);
+    header.addAll(List.of("tasks", "completed"));
+    for (String m : CellSummary.METRICS) {
+      for (String q : List.of("median", "q1", "q3", "min", "max")) {
+        header.add(m + "_" + q);
+      }
+    }
+    List<String[]> rows = new ArrayList<>();
+    rows.add(header.toArray(new String[0]));
+    for (CellSummary c : cells) {
+      List<String> row = new ArrayList<>(List.of(c.cell(), c.words()));
+      axes.forEach(a -> row.add(c.results().get(0).task().columns().getOrDefault(a, "")));
+      row.add(Integer.toString(c.results().size()));
+      row.add(Long.toString(c.completed()));
+      for (String m : CellSummary.METRICS) {
+        Quartiles q = c.stats().get(m);
+        for (double v : new double[] {q.median(), q.q1(), q.q3(), q.min(), q.max()}) {
+          row.add(Double.isNaN(v) ? "" : Double.toString(v));
+        }
+      }
+      rows.add(row.toArray(new String[0]));
+    }
+    csv(file, rows);
+  }
+
+  private static void csv(Path file, List<String[]> rows) {
+    AtomicFiles.writeText(file, out -> {
+      ICSVWriter w = new CSVWriterBuilder(out).withLineEnd("\n").build();
+      for (String[] r : rows) {
+        w.writeNext(r, false); // quotes only where a value needs them
+      }
+      w.flush();
+    });
+  }
+
+  /** summary.md: the cells as a table, the tasks that did not complete, the figures and what the study cost. */
+  String markdown(Map<String, String> figures) {
+    StringBuilder b = new StringBuilder();
+    b.append("# Sweep `").append(spec.name()).append("`\n\n");
+    if (!spec.description().isBlank()) {
+      b.append(spec.description().strip()).append("\n\n");
+    }
+    long completed = results.stream().filter(TaskResult::completed).count();
+    b.append(results.size()).append(" tasks in ").append(cells.size()).append(" cells: ").append(completed)
+        .append(" completed");
+    for (TaskState.Status s : TaskState.Status.values()) {
+      long n = results.stream().filter(r -> r.state().status() == s).count();
+      if (s != TaskState.Status.COMPLETED && n > 0) {
+        b.append(", ").append(n).append(' ').append(s.text());
+      }
+    }
+    b.append(". One row per task in `").append(RESULTS).append("`, per cell in `").append(SUMMARY_CSV)
+        .append("`; the spec is `").append(SweepFolder.SPEC).append("`. Costs are those of each run's best ")
+        .append("vector replayed (`eval.json`); a cell's numbers are over its completed seeds: median ")
+        .append("[Q1, Q3] (min to max).\n\n");
+    b.append("| cell | seeds | cost | mean speed (m/s) | final x (m) | energy (N·m) | evaluations | CPU s per task |\n");
+    b.append("|---|---|---|---|---|---|---|---|\n");
+    for (CellSummary c : cells) {
+      b.append("| ").append(c.words()).append(" | ").append(c.completed()).append(" of ").append(c.results().size())
+          .append(" | ").append(full(c.stats().get("cost"))).append(" | ").append(median(c.stats().get("mean_speed")))
+          .append(" | ").append(median(c.stats().get("final_x"))).append(" | ")
+          .append(median(c.stats().get("energy"))).append(" | ").append(median(c.stats().get("evaluations")))
+          .append(" | ").append(median(c.stats().get("cpu_seconds"))).append(" |\n");
+    }
+    b.append('\n');
+    List<TaskResult> missing = incomplete();
+    if (!missing.isEmpty()) {
+      b.append("## Not completed\n\n").append(missing.size()).append(" task").append(missing.size() == 1 ? "" : "s")
+          .append(" (left out of the numbers above; `swim-optimize sweep SPEC --out DIR` again runs just these, ")
+          .append("or `--task I` one of them):\n\n| task | name | status | why |\n|---|---|---|---|\n");
+      for (TaskResult r : missing) {
+        b.append("| ").append(r.task().id()).append(" | ").append(r.task().name()).append(" | ")
+            .append(r.state().status().text()).append(" | ").append(r.state().detail().replace("|", "\\|"))
+            .append(" |\n");
+      }
+      b.append('\n');
+    }
+    if (!figures.isEmpty()) {
+      b.append("## Figures\n\n");
+      figures.forEach((file, caption) -> b.append(caption).append(":\n\n![").append(caption).append("](")
+          .append(FIGURES).append('/').append(file).append(")\n\n"));
+    }
+    b.append("## Cost\n\n").append(costSentence()).append('\n');
+    return b.toString();
+  }
+
+  /** What the completed tasks cost, measured by each run (run.json times). */
+  public String costSentence() {
+    double[] cpu = results.stream().filter(TaskResult::completed).mapToDouble(r -> r.number("cpu_seconds")).toArray();
+    double[] wall = results.stream().filter(TaskResult::completed).mapToDouble(r -> r.number("wall_seconds")).toArray();
+    if (cpu.length == 0) {
+      return "No task completed yet.";
+    }
+    double cpuTotal = java.util.Arrays.stream(cpu).sum();
+    double wallTotal = java.util.Arrays.stream(wall).sum();
+    return String.format(Locale.ROOT, "%d completed tasks used %.0f CPU seconds (%.3f core-hours) in %.0f s of "
+            + "optimizer wall time; per task: median %.1f CPU s and %.1f s wall (range %.1f to %.1f CPU s). "
+            + "Times are the optimizer's own (run.json), without the JVM start and the replay; a resumed task's "
+            + "cover its last attempt.", cpu.length, cpuTotal, cpuTotal / 3600, wallTotal,
+        Quartiles.of(cpu).median(), Quartiles.of(wall).median(), Quartiles.of(cpu).min(), Quartiles.of(cpu).max());
+  }
+
+  private static String full(Quartiles q) {
+    if (q.n() == 0) {
+      return "n/a";
+    }
+    return Numbers.brief(q.median()) + " [" + Numbers.brief(q.q1()) + ", " + Numbers.brief(q.q3()) + "] ("
+        + Numbers.brief(q.min()) + " to " + Numbers.brief(q.max()) + ")";
+  }
+
+  private static String median(Quartiles q) {
+    return q.n() == 0 ? "n/a" : Numbers.brief(q.median());
+  }
+}

@@ -1,0 +1,73 @@
+package org.swim2d.optimize.sweep;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.swim2d.control.InputException;
+import org.swim2d.control.spec.CharacterLibrary;
+
+/**
+ * A sweep's output folder: {@code sweep.json} (the spec it runs, recorded by the first task to start) and one
+ * run folder per task, {@code <cell>/seed<S>/}. Any number of processes may start on it at once: the record is
+ * created by an atomic hard link that never replaces, and each task writes only its own folder.
+ */
+public final class SweepFolder {
+  /** The spec the folder runs. */
+  public static final String SPEC = "sweep.json";
+
+  private static final ObjectMapper JSON = new ObjectMapper();
+
+  private SweepFolder() {}
+
+  /**
+   * Records {@code spec} in {@code dir} (creating it), or checks that the spec recorded there is the same JSON;
+   * an {@link InputException} if it is another.
+   */
+  public static void prepare(Path dir, SweepSpec spec) {
+    Path record = dir.resolve(SPEC);
+    try {
+      if (Files.exists(dir) && !Files.isDirectory(dir)) {
+        throw new InputException(dir + ": exists and is not a folder");
+      }
+      Files.createDirectories(dir);
+      if (!Files.exists(record)) {
+        Path temp = Files.createTempFile(dir, "." + SPEC + ".", ".tmp");
+        try {
+          Files.write(temp, Files.readAllBytes(spec.file()));
+          Files.createLink(record, temp); // atomic and never replaces: fails if another task was first
+        } catch (FileAlreadyExistsException raced) {
+          // compared below
+        } finally {
+          Files.deleteIfExists(temp);
+        }
+      }
+    } catch (IOException e) {
+      throw new InputException(dir + ": cannot record the spec (" + e.getMessage() + ")");
+    }
+    if (!recorded(dir).equals(spec.json())) {
+      throw new InputException(dir + " holds a sweep of another spec (" + record + " differs from " + spec.file()
+          + "); choose another --out, or run " + record + " itself");
+    }
+  }
+
+  /** The spec recorded in {@code dir}, read and checked like any spec. */
+  public static SweepSpec read(Path dir, CharacterLibrary library, SweepSpec.TaskCheck check) {
+    Path record = dir.resolve(SPEC);
+    if (!Files.isRegularFile(record)) {
+      throw new InputException(dir + ": not a sweep folder (no " + SPEC + ")");
+    }
+    return SweepSpec.read(record, library, check);
+  }
+
+  private static JsonNode recorded(Path dir) {
+    Path record = dir.resolve(SPEC);
+    try {
+      return JSON.readTree(record.toFile());
+    } catch (IOException e) {
+      throw new InputException(record + ": cannot read the recorded spec (" + e.getMessage() + ")");
+    }
+  }
+}

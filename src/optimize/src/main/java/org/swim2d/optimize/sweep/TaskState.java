@@ -1,0 +1,128 @@
+package org.swim2d.optimize.sweep;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Instant;
+import java.util.Locale;
+import org.swim2d.control.InputException;
+import org.swim2d.optimize.io.AtomicFiles;
+import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.run.RunDirectory;
+import org.swim2d.optimize.run.RunInfo;
+
+/**
+ * How far a task got, read from its run folder alone (so any process, on any machine, reads the same):
+ * run.json (the optimizer's checkpoint), eval.json (the replay of the best vector, the task's last file) and
+ * task.json (the last attempt's outcome, which alone tells a failure).
+ *
+ * @param status what collect reports
+ * @param next what the next attempt does
+ * @param detail why, in words (empty when completed)
+ */
+public record TaskState(Status status, Next next, String detail) {
+  /** The replay of the best vector: {@code evaluate --json} of params.csv. */
+  public static final String EVAL = "eval.json";
+  /** The last attempt: {@link Attempt}. */
+  public static final String ATTEMPT = "task.json";
+  /** What the optimizer printed, every attempt appended. */
+  public static final String LOG = "task.log";
+
+  private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+  /** A task's state as results.csv names it. */
+  public enum Status {
+    COMPLETED, INTERRUPTED, FAILED, MISSING;
+
+    public String text() {
+      return name().toLowerCase(Locale.ROOT);
+    }
+  }
+
+  /** What an attempt has to do. */
+  public enum Next {
+    /** Completed: nothing. */
+    NOTHING,
+    /** The run completed but its replay was not written. */
+    EVALUATE,
+    /** run.json says interrupted: {@code --resume}. */
+    RESUME,
+    /** No run.json: a fresh start. */
+    START,
+    /** run.json cannot be read: a person must look (nothing is overwritten). */
+    REFUSE
+  }
+
+  /**
+   * task.json: the outcome of a task's last attempt.
+   *
+   * @param task the task ID
+   * @param name the task's name
+   * @param outcome {@code running}, {@code completed}, {@code interrupted} or {@code failed}
+   * @param exit the optimize command's exit status (-1 while running)
+   * @param message the error line of a failure, else empty
+   * @param time when it was written, ISO-8601
+   */
+  public record Attempt(int task, String name, String outcome, int exit, String message, String time) {
+    public static Attempt of(SweepTask t, String outcome, int exit, String message) {
+      return new Attempt(t.id(), t.name(), outcome, exit, message, Instant.now().toString());
+    }
+
+    public void write(Path folder) {
+      try {
+        AtomicFiles.writeBytes(folder.resolve(ATTEMPT), JSON.writeValueAsBytes(this));
+      } catch (JsonProcessingException e) {
+        throw new UncheckedIOException(e);
+      }
+    }
+
+    static Attempt read(Path folder) {
+      Path f = folder.resolve(ATTEMPT);
+      if (!Files.isRegularFile(f)) {
+        return null;
+      }
+      try {
+        return JSON.readValue(f.toFile(), Attempt.class);
+      } catch (IOException e) {
+        return null; // a task.json is advice; run.json decides
+      }
+    }
+
+    boolean failed() {
+      return "failed".equals(outcome);
+    }
+  }
+
+  /** The state of the run folder {@code folder}. */
+  public static TaskState of(Path folder) {
+    Attempt last = Attempt.read(folder);
+    String failure = last != null && last.failed() ? "failed: " + last.message() : null;
+    if (!Files.exists(folder.resolve(RunDirectory.RUN_JSON))) {
+      return failure != null ? new TaskState(Status.FAILED, Next.START, failure)
+          : new TaskState(Status.MISSING, Next.START, Files.isDirectory(folder)
+              ? "no run.json: stopped before its first checkpoint" : "not started");
+    }
+    RunInfo info;
+    try {
+      info = RunDirectory.readRunInfo(folder);
+    } catch (InputException e) {
+      return new TaskState(Status.FAILED, Next.REFUSE, e.getMessage());
+    }
+    // After the engine's per-generation checkpoints, run.json's status says the same; interrupted() stays true
+    // until the run is done.
+    if (info.outcome().interrupted()) {
+      return new TaskState(failure != null ? Status.FAILED : Status.INTERRUPTED, Next.RESUME,
+          failure != null ? failure : "interrupted after " + info.outcome().evaluations() + " evaluations"
+              + (info.outcome().bestCost() == null ? "" : ", best so far " + Numbers.brief(info.outcome().bestCost())));
+    }
+    if (!Files.isRegularFile(folder.resolve(EVAL))) {
+      return new TaskState(failure != null ? Status.FAILED : Status.INTERRUPTED, Next.EVALUATE,
+          failure != null ? failure : "the run completed; the replay of its best vector (eval.json) is missing");
+    }
+    return new TaskState(Status.COMPLETED, Next.NOTHING, "");
+  }
+}
