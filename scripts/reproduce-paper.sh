@@ -1,96 +1,47 @@
 #!/usr/bin/env bash
-# Reproduces the paper (issue 5): every experiment of original-facts.md section 7 and the paper's comparisons,
-# seeds 1..5 each, one JVM per run (--threads 1) in a pool of `nproc` jobs; keeps the best run of each experiment
-# in params/, evaluates it and regenerates docs/results.md and docs/images/ with dist/swim-report.jar.
+# Reproduces the paper: the sweep sweeps/paper.json (every experiment the paper reports and the comparisons of its
+# sections 4 and 7.3, seeds 1..5 each: 120 tasks) on this machine, one JVM per task (--threads 1) in a pool of
+# `nproc`; collects its table; keeps the best run of each experiment in params/, traces it, and regenerates
+# docs/results.md and docs/images/ with dist/swim-report.jar from the collected table.
 #
-#   scripts/reproduce-paper.sh            # everything (about 13 minutes on 2 cores, see docs/results.md)
-#   JOBS=4 scripts/reproduce-paper.sh     # another pool size; the results do not depend on it
-#   SKIP_RUNS=1 scripts/reproduce-paper.sh   # only params/ and the report, from the runs already in $OUT
+#   scripts/reproduce-paper.sh               # everything (about 7 minutes on 2 quiet cores, see docs/results.md)
+#   JOBS=4 scripts/reproduce-paper.sh        # another pool size; the results do not depend on it
+#   RESUME=1 scripts/reproduce-paper.sh      # continue an interrupted reproduction (completed tasks are kept)
+#   SKIP_RUNS=1 scripts/reproduce-paper.sh   # only the table, params/ and the report, from the runs in $OUT
 #
-# Runs go to runs/paper/<character>_<experiment>[.legacy-<switches>]/seed<S>/ (the run folder) with eval.json
-# (evaluate --json of its params.csv) and trace.csv (evaluate --trace) beside it.
+# The sweep folder is runs/paper: runs/paper/<character>_<experiment>[.legacy-<switches>]/seed<S>/ is each task's
+# run folder (with eval.json, its best vector replayed), runs/paper/results.csv the table (docs/sweeps.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-ROOT=$PWD
 OUT=${OUT:-runs/paper}
 JOBS=${JOBS:-$(nproc)}
-SEEDS=${SEEDS:-"1 2 3 4 5"}
-OPT="java -jar $ROOT/dist/swim-optimize.jar"
+SPEC=sweeps/paper.json
+OPT="java -jar dist/swim-optimize.jar"
 start=$(date +%s)
 
 if [[ -z "${SKIP_BUILD:-}" ]]; then
   mvn -B -q -DskipTests package
 fi
 
-# character experiment legacy; longest first so the pool ends together.
-# Facts section 7, then the comparisons of paper sections 4 and 7.3 (issue 5).
-GROUPS_LIST="
-humanCrawl default -
-humanFly default -
-tadpole default -
-tadpoleGaussMotor default -
-tadpoleSineMotor default -
-humanCrawlRefTraj default -
-humanFlyRefTraj default -
-humanFlyRefTraj default reaction-torque
-humanFlyTimePhase default -
-humanFlyTimePhase default reaction-torque
-humanFlyPolyTraj default -
-tadpole highIters -
-paddle default -
-paddle speed1 -
-paddle speed2 -
-paddle speed3 -
-paddle energy1 -
-paddle energy2 -
-paddle energy3 -
-paddle orientation1 -
-paddle orientation2 -
-paddle orientation3 -
-tadpole medIters -
-tadpole lowIters -
-"
-
-group_dir() { # character experiment legacy
-  local d="$1_$2"
-  [[ "$3" != "-" ]] && d="$d.legacy-$3"
-  echo "$OUT/$d"
-}
-
-run_one() { # character experiment legacy seed
-  local c=$1 e=$2 l=$3 s=$4 dir
-  dir=$(group_dir "$c" "$e" "$l")/seed$s
-  local legacy=()
-  [[ "$l" != "-" ]] && legacy=(--legacy "$l")
-  local exp=()
-  [[ "$e" != "default" ]] && exp=("$e")
-  rm -rf "$dir"
-  mkdir -p "$(dirname "$dir")"
-  $OPT "$c" "${exp[@]}" --seed "$s" --threads 1 --quiet --out "$dir" "${legacy[@]}" > "$dir.log" 2>&1
-  $OPT evaluate "$c" "${exp[@]}" "$dir/params.csv" --json --trace "$dir/trace.csv" "${legacy[@]}" > "$dir/eval.json"
-  echo "$(date +%T) done $c $e $l seed $s"
-}
-export -f run_one group_dir
-export OUT OPT
-
 if [[ -z "${SKIP_RUNS:-}" ]]; then
-  rm -rf "$OUT"
-  mkdir -p "$OUT"
-  echo "$GROUPS_LIST" | while read -r c e l; do
-    [[ -z "$c" ]] && continue
-    for s in $SEEDS; do echo "$c $e $l $s"; done
-  done | xargs -P "$JOBS" -L 1 bash -c 'run_one "$@"' _
+  [[ -z "${RESUME:-}" ]] && rm -rf "$OUT"
+  $OPT sweep "$SPEC" --out "$OUT" --threads "$JOBS"
 fi
 runs_done=$(date +%s)
+$OPT collect "$OUT"
 
-# The best seed of each experiment (lowest cost, ties to the lower seed) becomes the curated parameter file.
-echo "$GROUPS_LIST" | while read -r c e l; do
-  [[ -z "$c" || "$l" != "-" ]] && continue
-  best=$(java -jar dist/swim-report.jar best "$(group_dir "$c" "$e" "$l")")
-  if [[ "$e" == "default" ]]; then target="params/$c.csv"; else target="params/${c}_$e.csv"; fi
+# The best seed of each experiment (lowest replayed cost, ties to the lower seed) becomes the curated parameter
+# file; its trace (for the figures) is the replay of that file.
+while read -r cell; do
+  [[ "$cell" == *.legacy-* ]] && continue
+  best=$(java -jar dist/swim-report.jar best "$OUT/$cell")
+  character=${cell%_*} experiment=${cell##*_}
+  if [[ "$experiment" == "default" ]]; then target="params/$character.csv"; exp=(); else
+    target="params/${character}_$experiment.csv"; exp=("$experiment"); fi
   cp "$best/params.csv" "$target"
+  $OPT evaluate "$character" "${exp[@]}" "$best/params.csv" --trace "$best/trace.csv" > /dev/null
   echo "$target <- $best"
-done
+done < <(cut -d, -f1 "$OUT/summary.csv" | tail -n +2)
 
 # Figures and docs/results.md (the corrections table comes from docs/data/corrections.csv, scripts/corrections.sh;
 # the timing sentence is measured only when the runs are made, and kept in docs/data/timing.md).

@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.TreeSet;
 import org.knowm.xchart.BitmapEncoder;
@@ -13,10 +14,12 @@ import org.knowm.xchart.XYChartBuilder;
 import org.knowm.xchart.XYSeries;
 import org.knowm.xchart.style.Styler;
 import org.knowm.xchart.style.markers.SeriesMarkers;
+import org.swim2d.optimize.run.ChartAxes;
 
 /**
  * Convergence of one experiment over its seeds: the median best-so-far cost against evaluations, with the range
- * (lowest and highest seed) as two thin lines; log cost axis when every cost is positive.
+ * (lowest and highest seed) as two thin lines, on the axes of {@link ChartAxes} (log cost axis with every decade
+ * labelled when the costs span a factor of 3, evaluations on round ticks).
  */
 public final class ConvergenceChart {
   public static final int WIDTH = 640;
@@ -37,7 +40,6 @@ public final class ConvergenceChart {
     double[] med = new double[x.length];
     double[] lo = new double[x.length];
     double[] hi = new double[x.length];
-    boolean positive = true;
     for (int i = 0; i < x.length; i++) {
       List<Double> v = new ArrayList<>();
       for (SeedRun r : group.runs()) {
@@ -47,14 +49,14 @@ public final class ConvergenceChart {
       med[i] = s.median();
       lo[i] = s.min();
       hi[i] = s.max();
-      positive &= s.min() > 0;
     }
     XYChart chart = new XYChartBuilder().width(WIDTH).height(HEIGHT)
-        .title(group.key() + ": best cost so far, seeds " + seedList(group))
+        .title(words(group) + ": best cost so far, seeds " + seedList(group))
         .xAxisTitle("evaluations").yAxisTitle("cost").build();
     chart.getStyler().setLegendPosition(Styler.LegendPosition.InsideNE).setMarkerSize(0).setAntiAlias(true)
         .setChartBackgroundColor(Color.WHITE);
-    chart.getStyler().setYAxisLogarithmic(positive);
+    ChartAxes.cost(chart.getStyler(), Arrays.stream(lo).min().orElse(0), Arrays.stream(hi).max().orElse(0));
+    ChartAxes.evaluations(chart.getStyler(), x.length == 0 ? 1 : x[x.length - 1]);
     XYSeries range = chart.addSeries("range over seeds", x, hi);
     range.setMarker(SeriesMarkers.NONE).setLineColor(new Color(120, 150, 220)).setLineWidth(1f);
     XYSeries low = chart.addSeries("lowest", x, lo);
@@ -68,6 +70,12 @@ public final class ConvergenceChart {
   public static void write(RunGroup group, Path file) throws IOException {
     Files.createDirectories(file.toAbsolutePath().getParent());
     Files.write(file, BitmapEncoder.getBitmapBytes(chart(group), BitmapEncoder.BitmapFormat.PNG));
+  }
+
+  /** The group in words: {@code paddle speed2}, {@code humanFlyRefTraj, legacy reaction-torque}. */
+  static String words(RunGroup g) {
+    return g.character() + (g.experiment().equals("default") ? "" : " " + g.experiment())
+        + (g.legacy().isEmpty() ? "" : ", legacy " + g.legacy());
   }
 
   static String seedList(RunGroup g) {

@@ -26,9 +26,21 @@ public record RunGroup(String character, String experiment, String legacy, List<
     }
   }
 
-  /** Reads a group folder. */
+  /**
+   * Reads a group folder: from the table of the sweep it belongs to (results.csv in its parent, written by
+   * {@code swim-optimize collect}), else from its seed folders' eval.json.
+   */
   public static RunGroup read(Path dir) throws IOException {
     String name = dir.getFileName().toString();
+    Path parent = dir.toAbsolutePath().getParent();
+    if (parent != null && SweepTable.isSweep(parent)) {
+      for (RunGroup g : SweepTable.read(parent)) {
+        if (g.key().equals(name)) {
+          return g;
+        }
+      }
+      throw new IOException(dir + ": no task of the sweep in " + parent + " belongs to this group");
+    }
     String legacy = "";
     int l = name.indexOf(".legacy-");
     if (l >= 0) {
@@ -49,8 +61,11 @@ public record RunGroup(String character, String experiment, String legacy, List<
     return new RunGroup(name.substring(0, u), name.substring(u + 1), legacy, runs);
   }
 
-  /** Every group folder under {@code root}, by name. */
+  /** Every group under {@code root}, by name: a collected sweep's table, else every group folder. */
   public static List<RunGroup> readAll(Path root) throws IOException {
+    if (SweepTable.isSweep(root)) {
+      return SweepTable.read(root);
+    }
     List<RunGroup> groups = new ArrayList<>();
     try (Stream<Path> s = Files.list(root)) {
       for (Path p : s.filter(Files::isDirectory).sorted().toList()) {

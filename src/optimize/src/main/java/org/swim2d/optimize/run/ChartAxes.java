@@ -6,11 +6,14 @@ import org.swim2d.optimize.io.Numbers;
 /**
  * Axes a reader can read at a glance, for every chart of costs and evaluations (convergence.png, the sweep
  * figures, the results document): evaluations from 0 to a round number with round ticks, and a cost axis that is
- * logarithmic only when the costs span a decade or more, then from decade to decade with every decade labelled.
+ * logarithmic only when the costs span a factor of 3 or more, then from decade to decade with every decade labelled.
  * XChart left alone labels a log axis only at the decades inside the data (one label, "1000", for a paddle
  * run) and starts an evaluation axis at the first data point (ticks at 1, 145, 289, ...).
  */
 public final class ChartAxes {
+  /** Costs spanning at least this factor get a log axis (a paddle falls from 7900 to 800: one decade, just). */
+  static final double SPAN = 3;
+
   private ChartAxes() {}
 
   /** The x axis counts evaluations up to {@code max}: from 0 to the next round number, integer labels. */
@@ -25,10 +28,10 @@ public final class ChartAxes {
   /**
    * The y axis shows costs between {@code min} and {@code max}: logarithmic from the decade at or below
    * {@code min} to the one at or above {@code max}, every decade labelled, if {@code min > 0} and
-   * {@code max >= 10 min}; else linear. Returns whether it is logarithmic.
+   * {@code max >= 3 min}; else linear. Returns whether it is logarithmic.
    */
   public static boolean cost(AxesChartStyler s, double min, double max) {
-    if (!(min > 0) || !Double.isFinite(max) || max < 10 * min) {
+    if (!(min > 0) || !Double.isFinite(max) || max < SPAN * min) {
       s.setYAxisLogarithmic(false);
       return false;
     }
