@@ -6,13 +6,17 @@ import org.swim2d.optimize.io.Numbers;
 /**
  * Axes a reader can read at a glance, for every chart of costs and evaluations (convergence.png, the sweep
  * figures, the results document): evaluations from 0 to a round number with round ticks, and a cost axis that is
- * logarithmic only when the costs span a factor of 3 or more, then from decade to decade with every decade labelled.
+ * logarithmic only when the costs span a factor of 3 or more, labelled at 1..9 times each power of ten while they
+ * span less than a factor of 20, else from decade to decade with every decade labelled.
  * XChart left alone labels a log axis only at the decades inside the data (one label, "1000", for a paddle
  * run) and starts an evaluation axis at the first data point (ticks at 1, 145, 289, ...).
  */
 public final class ChartAxes {
   /** Costs spanning at least this factor get a log axis (a paddle falls from 7900 to 800: one decade, just). */
   static final double SPAN = 3;
+
+  /** Costs spanning at least this factor are labelled at the decades only (more would crowd the axis). */
+  static final double DECADES_ONLY = 20;
 
   private ChartAxes() {}
 
@@ -26,23 +30,46 @@ public final class ChartAxes {
   }
 
   /**
-   * The y axis shows costs between {@code min} and {@code max}: logarithmic from the decade at or below
-   * {@code min} to the one at or above {@code max}, every decade labelled, if {@code min > 0} and
-   * {@code max >= 3 min}; else linear. Returns whether it is logarithmic.
+   * The y axis of an XY chart shows costs between {@code min} and {@code max}: linear unless {@code min > 0} and
+   * {@code max >= 3 min}; logarithmic with a label at every 1..9 times a power of ten when they span less than
+   * {@value #DECADES_ONLY} times (so a paddle's 7900 to 800 reads 800, 900, 1000, 2000, ...), else from the decade
+   * at or below {@code min} to the one at or above {@code max} with every decade labelled. Returns whether it is
+   * logarithmic.
    */
   public static boolean cost(AxesChartStyler s, double min, double max) {
-    if (!(min > 0) || !Double.isFinite(max) || max < SPAN * min) {
-      s.setYAxisLogarithmic(false);
+    if (!logarithmic(s, min, max)) {
       return false;
     }
-    double lo = Math.pow(10, Math.floor(Math.log10(min) + 1e-9));
-    double hi = Math.pow(10, Math.ceil(Math.log10(max) - 1e-9));
-    s.setYAxisLogarithmic(true);
-    s.setYAxisLogarithmicDecadeOnly(true);
-    s.setYAxisMin(lo);
-    s.setYAxisMax(hi);
-    s.setYAxisTickLabelsFormattingFunction(ChartAxes::decade);
+    if (max >= DECADES_ONLY * min) {
+      s.setYAxisLogarithmicDecadeOnly(true);
+      s.setYAxisMin(Math.pow(10, Math.floor(Math.log10(min) + 1e-9)));
+      s.setYAxisMax(Math.pow(10, Math.ceil(Math.log10(max) - 1e-9)));
+    }
     return true;
+  }
+
+  /**
+   * The y axis of a box plot (XChart's box chart spans the data whatever the axis bounds): as {@link #cost}, with
+   * labels at every 1..9 times a power of ten up to two decades, so that at least two labels show.
+   */
+  public static boolean costOfBoxes(AxesChartStyler s, double min, double max) {
+    if (!logarithmic(s, min, max)) {
+      return false;
+    }
+    s.setYAxisLogarithmicDecadeOnly(max >= 100 * min);
+    return true;
+  }
+
+  private static boolean logarithmic(AxesChartStyler s, double min, double max) {
+    boolean log = min > 0 && Double.isFinite(max) && max >= SPAN * min;
+    s.setYAxisLogarithmic(log);
+    if (log) {
+      s.setYAxisLogarithmicDecadeOnly(false);
+      s.setYAxisTickLabelsFormattingFunction(ChartAxes::decade);
+    } else {
+      s.setYAxisTickLabelsFormattingFunction(ChartAxes::plain);
+    }
+    return log;
   }
 
   /** 1, 2 or 5 times a power of ten, the smallest at or above {@code rough}. */
@@ -56,7 +83,17 @@ public final class ChartAxes {
     return 10 * p;
   }
 
-  /** A decade as {@code 0.01}, {@code 1}, {@code 1000}, or {@code 1e-5}, {@code 1e6} beyond those. */
+  /** A linear tick: {@code 360000}, {@code 2.5}, {@code 0.004}; {@code 1.5e7} and {@code 2e-5} beyond those. */
+  static String plain(double v) {
+    double a = Math.abs(v);
+    if (a == 0 || (a >= 1e-3 && a < 1e7)) {
+      return new java.math.BigDecimal(v).round(new java.math.MathContext(6)).stripTrailingZeros().toPlainString();
+    }
+    String[] m = String.format(java.util.Locale.ROOT, "%.5e", v).split("e");
+    return m[0].replaceFirst("\\.?0+$", "") + "e" + Integer.parseInt(m[1]);
+  }
+
+  /** A decade as {@code 0.01}, {@code 1}, {@code 1000}, or {@code 1e-5}, {@code 1e6} beyond those; else 6 digits. */
   static String decade(double v) {
     if (!(v > 0)) {
       return Numbers.format(v);

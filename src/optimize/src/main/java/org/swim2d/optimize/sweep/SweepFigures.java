@@ -53,14 +53,18 @@ public final class SweepFigures {
     return files;
   }
 
-  /** Box plot: one box per cell (quartiles, whiskers to the extremes), log axis when costs span a decade. */
+  /**
+   * Box plot: one box per cell from Q1 to Q3 with the median (as summary.csv), whiskers up to 1.5 IQR beyond the
+   * box and values beyond them as crosses; on the cost axis of {@link ChartAxes}.
+   */
   static BoxChart costs(String character, List<CellSummary> cells) {
     int width = Math.min(1600, Math.max(640, 160 + 110 * cells.size()));
     BoxChart chart = new BoxChartBuilder().width(width).height(480)
         .title(character + ": best cost per cell (" + seedsText(cells) + ")").xAxisTitle("cell")
         .yAxisTitle("cost").build();
     BoxStyler s = chart.getStyler();
-    s.setBoxplotCalCulationMethod(BoxStyler.BoxplotCalCulationMethod.N_LESS_1); // Quartiles' type 7
+    // XChart's N_LESS_1_PLUS_1 is the type 7 of Quartiles (checked: 1..5 gives 2, 3, 4); its N_LESS_1 is not.
+    s.setBoxplotCalCulationMethod(BoxStyler.BoxplotCalCulationMethod.N_LESS_1_PLUS_1);
     s.setChartBackgroundColor(Color.WHITE).setLegendVisible(false).setAntiAlias(true);
     s.setSeriesColors(new Color[] {new Color(120, 150, 220)});
     s.setXAxisLabelRotation(cells.size() > 4 ? 30 : 0);
@@ -74,7 +78,7 @@ public final class SweepFigures {
         max = Math.max(max, x);
       }
     }
-    ChartAxes.cost(s, min, max);
+    ChartAxes.costOfBoxes(s, min, max);
     return chart;
   }
 

@@ -133,7 +133,8 @@ public enum SweepKey {
         return s;
       }
     }
-    throw new InputException("expected \"commons\" or \"original\", was " + v);
+    throw new InputException("expected one of " + java.util.Arrays.stream(SearchSettings.Strategy.values())
+        .map(x -> "\"" + x.name().toLowerCase(Locale.ROOT) + "\"").toList() + ", was " + v);
   }
 
   private static String legacy(JsonNode v) {

@@ -124,7 +124,7 @@ class SweepSpecTest {
     bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"hz\": \"60\"}}",
         "s.json: $.grid.hz: expected a finite number, was \"60\"");
     bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"strategy\": \"hansen\"}}",
-        "s.json: $.grid.strategy: expected \"commons\" or \"original\"");
+        "s.json: $.grid.strategy: expected one of [\"commons\", ", "was \"hansen\"");
     bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"legacy\": \"pd-sign,nope\"}}",
         "s.json: $.grid.legacy: unknown legacy switch 'nope'");
     bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"seed\": \"5..1\"}}",
