@@ -125,17 +125,19 @@ final class LocalSweep {
     List<String> cmd = new ArrayList<>(javaCommand());
     cmd.addAll(List.of(SwimOptimize.class.getName(), "sweep", specFile.toString(), "--out", dir.toString(),
         "--task", Integer.toString(t.id()), "--threads", Integer.toString(threads)));
+    long start = System.nanoTime();
     Process p = new ProcessBuilder(cmd).redirectError(ProcessBuilder.Redirect.INHERIT).start();
     running.add(p);
     try {
       if (stopping.get()) {
-        p.destroy();
+        p.toHandle().destroy();
       }
       String printed = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
       int status = p.waitFor();
       synchronized (out) {
-        out.printf("[%d/%d] %s%n", done.incrementAndGet(), count,
-            printed.isEmpty() ? "task " + t.id() + " " + t.name() + ": exit " + status : printed);
+        out.printf(Locale.ROOT, "[%d/%d] %s; its JVM %.1f s%n", done.incrementAndGet(), count,
+            printed.isEmpty() ? "task " + t.id() + " " + t.name() + ": exit " + status : printed,
+            (System.nanoTime() - start) / 1e9);
         out.flush();
       }
       return status;
@@ -167,7 +169,7 @@ final class LocalSweep {
   private void stopChildren() {
     stopping.set(true);
     for (Process p : running) {
-      p.destroy();
+      p.toHandle().destroy(); // SIGTERM; Process.destroy() would also close the pipe its summary line comes through
     }
     long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(STOP_SECONDS);
     for (Process p : running) {
