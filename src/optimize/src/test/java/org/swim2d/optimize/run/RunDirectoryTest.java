@@ -178,8 +178,10 @@ class RunDirectoryTest {
     List<GenerationStats> rows = List.of(new GenerationStats(0, 0, 1, -1, -1, 0.2, 0),
         new GenerationStats(0, 1, 10, -2, -1.5, 0.2, 0.1));
     assertFalse(ConvergencePlot.chart(rows, "t").getStyler().isYAxisLogarithmic());
-    assertTrue(ConvergencePlot.chart(List.of(new GenerationStats(0, 0, 1, 3, 3, 0.2, 0)), "t")
-        .getStyler().isYAxisLogarithmic());
+    assertTrue(ConvergencePlot.chart(List.of(new GenerationStats(0, 0, 1, 3, 3, 0.2, 0),
+        new GenerationStats(0, 1, 10, 0.3, 1, 0.2, 0.1)), "t").getStyler().isYAxisLogarithmic(), "falls a decade");
+    assertFalse(ConvergencePlot.chart(List.of(new GenerationStats(0, 0, 1, 3, 3, 0.2, 0)), "t")
+        .getStyler().isYAxisLogarithmic(), "a flat run reads better on a linear axis (ChartAxes)");
     RunDirectory.create(dir).writePlot(rows, "negative");
     assertNotNull(ImageIO.read(dir.resolve(RunDirectory.PLOT).toFile()));
   }
