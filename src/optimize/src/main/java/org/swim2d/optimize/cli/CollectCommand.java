@@ -58,7 +58,8 @@ final class CollectCommand implements Callable<Integer> {
       out.printf("  task %d %s: %s (%s)%n", r.task().id(), r.task().name(), r.state().status().text(),
           r.state().detail());
     }
-    out.println("  " + c.costSentence().split("\\. ")[0] + ".");
+    String cost = c.costSentence().split("\\. ")[0];
+    out.println("  " + cost + (cost.endsWith(".") ? "" : "."));
     out.flush();
     return 0;
   }

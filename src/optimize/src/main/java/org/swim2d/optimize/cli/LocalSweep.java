@@ -41,6 +41,7 @@ final class LocalSweep {
   private final PrintWriter out;
   private final Set<Process> running = ConcurrentHashMap.newKeySet();
   private final AtomicBoolean stopping = new AtomicBoolean();
+  private final java.util.concurrent.CountDownLatch reported = new java.util.concurrent.CountDownLatch(1);
 
   LocalSweep(SweepSpec sweep, Path specFile, Path dir, int cores, PrintWriter out) {
     this.sweep = sweep;
@@ -114,6 +115,7 @@ final class LocalSweep {
     }
     out.println("  next: swim-optimize collect " + dir);
     out.flush();
+    reported.countDown();
     return !failed.isEmpty() ? 1 : !interrupted.isEmpty() ? Optimization.INTERRUPTED : 0;
   }
 
@@ -172,12 +174,13 @@ final class LocalSweep {
       p.toHandle().destroy(); // SIGTERM; Process.destroy() would also close the pipe its summary line comes through
     }
     long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(STOP_SECONDS);
-    for (Process p : running) {
-      try {
+    try {
+      for (Process p : running) {
         p.waitFor(Math.max(0, deadline - System.nanoTime()), TimeUnit.NANOSECONDS);
-      } catch (InterruptedException e) {
-        return;
       }
+      reported.await(10, TimeUnit.SECONDS); // let the summary of what was interrupted be printed
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
     }
   }
 }
