@@ -36,8 +36,9 @@ import picocli.CommandLine;
     versionProvider = VersionInfo.class,
     sortOptions = false,
     usageHelpAutoWidth = true,
-    subcommands = {EvaluateCommand.class, ListCommand.class, CmaTraceCommand.class},
-    synopsisSubcommandLabel = "[evaluate | list | cma-trace]",
+    subcommands = {EvaluateCommand.class, ListCommand.class, CmaTraceCommand.class, SweepCommand.class,
+        CollectCommand.class},
+    synopsisSubcommandLabel = "[evaluate | list | cma-trace | sweep | collect]",
     description = {
       "Optimizes the controller of a 2-D swimmer with CMA-ES (Humberston 2011, paper eq. 9 as the cost).",
       "",
@@ -72,6 +73,8 @@ import picocli.CommandLine;
       "  swim-optimize list",
       "  swim-optimize cma-trace --function ellipsoid --dimension 7 --seed 424242",
       "      the engine on a test function, in the CSV of the reference traces of Hansen's code",
+      "  swim-optimize sweep sweeps/example.json --out runs/example && swim-optimize collect runs/example",
+      "      a study of many runs (docs/sweeps.md)",
       "",
       "Exit status: 0 ok, 1 internal error, 2 bad input (nothing written), 130 interrupted.",
       "File formats: docs/formats.md; the optimizer: docs/optimizer.md."})
