@@ -50,8 +50,11 @@ for character in "${characters[@]}"; do
   esac
   dir="$out/$character"
   t0=$(date +%s)
-  echo "== optimizing $character (restarts $restarts, seed $seed, threads $threads) -> $dir"
-  java -jar "$jar" "$character" --restarts "$restarts" --seed "$seed" --threads "$threads" --quiet --out "$dir"
+  echo "== optimizing $character (restarts $restarts, seed $seed, threads $threads, Commons Math) -> $dir"
+  # The curated humans were made with Commons Math's CMA-ES, the only engine then; the default engine (Hansen's)
+  # samples other candidates, so this pins Commons to give params/ back byte for byte.
+  java -jar "$jar" "$character" --restarts "$restarts" --seed "$seed" --threads "$threads" --strategy commons \
+    --quiet --out "$dir"
   params="$dir/params.csv"
   echo "== optimized in $(( $(date +%s) - t0 )) s; checking $params"
   evaluate() { java -jar "$jar" evaluate "$character" "$params" --seconds 10 --json "$@"; }

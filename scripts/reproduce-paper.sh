@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces the paper: the sweep sweeps/paper.json (every experiment the paper reports and the comparisons of its
-# sections 4 and 7.3, seeds 1..5 each: 120 tasks) on this machine, one JVM per task (--threads 1) in a pool of
-# `nproc`; collects its table; keeps the best run of each experiment in params/, traces it, and regenerates
+# sections 4 and 7.3, seeds 1..5 each, and the paddle speeds over seeds 1..30 with the default engine and with
+# Commons Math: 285 tasks) on this machine, one JVM per task (--threads 1) in a pool of `nproc`; collects its
+# table; keeps the best run of each experiment of the default engine in params/, traces it, and regenerates
 # docs/results.md and docs/images/ with dist/swim-report.jar from the collected table.
 #
 #   scripts/reproduce-paper.sh               # everything (about 7 minutes on 2 quiet cores, see docs/results.md)
@@ -33,7 +34,7 @@ $OPT collect "$OUT"
 # The best seed of each experiment (lowest replayed cost, ties to the lower seed) becomes the curated parameter
 # file; its trace (for the figures) is the replay of that file.
 while read -r cell; do
-  [[ "$cell" == *.legacy-* ]] && continue
+  [[ "$cell" == *.legacy-* || "$cell" == *.strategy-* ]] && continue
   best=$(java -jar dist/swim-report.jar best "$OUT/$cell")
   character=${cell%_*} experiment=${cell##*_}
   if [[ "$experiment" == "default" ]]; then target="params/$character.csv"; exp=(); else

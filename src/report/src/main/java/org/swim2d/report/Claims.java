@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import org.swim2d.optimize.sweep.Quartiles;
 
 /**
  * The paper's claims checked against the runs, each stated with its numbers; a claim without its runs is
@@ -23,13 +24,12 @@ public final class Claims {
     }
   }
 
-  /** The original's median costs of paddle speed1..3 over its 5 runs (docs/original.md section 13.2). */
-  public static final double[] ORIGINAL_SPEED_MEDIANS = {265.9, 663.3, 1558.3};
-
   private final Map<String, RunGroup> groups;
+  private final OriginalFacts facts;
 
-  public Claims(Map<String, RunGroup> groups) {
+  public Claims(Map<String, RunGroup> groups, OriginalFacts facts) {
     this.groups = groups;
+    this.facts = facts;
   }
 
   /** Every claim of the reproduction, in the paper's order. */
@@ -66,19 +66,48 @@ public final class Claims {
         + g.get().summary(Evaluation::meanSpeed).text() + " m/s)");
   }
 
-  /** The reproduction's claim: the median cost of paddle speedK over seeds 1..5 is below the original's median. */
+  /**
+   * The reproduction's claim: the median best cost of paddle speedK over seeds 1..30 is at most the original
+   * program's over the same seeds (docs/original.md section 14; its five time-seeded runs of section 13.2 were a
+   * small sample). With the same engine and seed both programs sample the same first candidates.
+   */
   public Claim paddleSpeed(int k) {
-    double orig = ORIGINAL_SPEED_MEDIANS[k - 1];
-    String claim = "paddle speed" + k + ": median cost over the seeds below the original's median "
-        + Numbers.format(orig);
+    double[] original = facts.paddleSeeds(k);
+    Quartiles o = Quartiles.of(original);
+    String claim = "paddle speed" + k + ": median best cost over seeds 1..30 at most the original's over the same "
+        + "seeds (" + Numbers.format(o.median()) + ")";
     Optional<RunGroup> g = group("paddle_speed" + k);
     if (g.isEmpty()) {
       return new Claim(claim, null, "no runs");
     }
-    Summary s = g.get().summary(Evaluation::cost);
-    double diff = (s.median() - orig) / orig * 100;
-    return new Claim(claim, s.median() < orig, "median " + s.text() + ", " + signed(diff) + " % against "
-        + Numbers.format(orig) + "; mean speed " + g.get().summary(Evaluation::meanSpeed).text() + " m/s");
+    double[] ours = costs(g.get());
+    Quartiles q = Quartiles.of(ours);
+    int lower = 0;
+    int paired = 0;
+    for (SeedRun r : g.get().runs()) {
+      if (r.seed() >= 1 && r.seed() <= original.length) {
+        paired++;
+        lower += r.evaluation().cost() < original[r.seed() - 1] ? 1 : 0;
+      }
+    }
+    double diff = (q.median() - o.median()) / o.median() * 100;
+    StringBuilder ev = new StringBuilder("median " + quartiles(q) + " over seeds " + ConvergenceChart.seedList(g.get())
+        + ", " + signed(diff) + " % against the original's " + quartiles(o) + "; lower than the original's same "
+        + "seed on " + lower + " of " + paired);
+    group("paddle_speed" + k + ".strategy-commons").ifPresent(c -> ev.append("; Commons Math: ")
+        .append(quartiles(Quartiles.of(costs(c)))));
+    ev.append("; mean speed ").append(g.get().summary(Evaluation::meanSpeed).text()).append(" m/s");
+    return new Claim(claim, q.median() <= o.median(), ev.toString());
+  }
+
+  static double[] costs(RunGroup g) {
+    return g.runs().stream().mapToDouble(r -> r.evaluation().cost()).toArray();
+  }
+
+  /** "median (Q1 / Q3, min to max)". */
+  static String quartiles(Quartiles q) {
+    return Numbers.format(q.median()) + " (quartiles " + Numbers.format(q.q1()) + " / " + Numbers.format(q.q3())
+        + ", " + Numbers.format(q.min()) + " to " + Numbers.format(q.max()) + ")";
   }
 
   /** Paper 4: direct torque control "did not scale" to the tadpole; reference trajectories did. */

@@ -58,6 +58,49 @@ public final class Figures {
     return name;
   }
 
+  /**
+   * Paddle speed1..3 over seeds 1..30: a box per program and engine (the original program, swim2d with its
+   * default engine, swim2d with Commons Math), quartiles of type 7 as {@code collect} computes them, whiskers to 1.5
+   * IQR, crosses beyond; {@code paddle-speed-seeds.png}. Left out unless the runs have every speed.
+   */
+  public String paddleSeeds(OriginalFacts facts) throws IOException {
+    org.knowm.xchart.BoxChart chart = new org.knowm.xchart.BoxChartBuilder().width(900).height(480)
+        .title("paddle speed1..3: best cost over seeds 1..30, the original program and swim2d")
+        .xAxisTitle("experiment and program").yAxisTitle("best cost").build();
+    org.knowm.xchart.style.BoxStyler s = chart.getStyler();
+    // XChart's N_LESS_1_PLUS_1 is type 7 (the quartiles of summary.csv and the claims); its N_LESS_1 is not.
+    s.setBoxplotCalCulationMethod(org.knowm.xchart.style.BoxStyler.BoxplotCalCulationMethod.N_LESS_1_PLUS_1);
+    s.setChartBackgroundColor(Color.WHITE).setLegendVisible(false).setAntiAlias(true);
+    s.setXAxisLabelRotation(20);
+    s.setSeriesColors(new Color[] {new Color(150, 150, 150), new Color(120, 150, 220), new Color(230, 160, 90)});
+    double min = Double.POSITIVE_INFINITY;
+    double max = Double.NEGATIVE_INFINITY;
+    for (int k = 1; k <= 3; k++) {
+      RunGroup ours = groups.get("paddle_speed" + k);
+      if (ours == null) {
+        return null;
+      }
+      RunGroup commons = groups.get("paddle_speed" + k + ".strategy-commons");
+      double[][] boxes = {facts.paddleSeeds(k), Claims.costs(ours), commons == null ? null : Claims.costs(commons)};
+      String[] names = {"original", "swim2d", "swim2d, Commons"};
+      for (int b = 0; b < 3; b++) {
+        if (boxes[b] == null) {
+          continue;
+        }
+        chart.addSeries("speed" + k + ", " + names[b] + " (" + boxes[b].length + ")", boxes[b]);
+        for (double v : boxes[b]) {
+          min = Math.min(min, v);
+          max = Math.max(max, v);
+        }
+      }
+    }
+    org.swim2d.optimize.run.ChartAxes.costOfBoxes(s, min, max);
+    String name = "paddle-speed-seeds.png";
+    org.knowm.xchart.BitmapEncoder.saveBitmap(chart, images.resolve(name).toString(),
+        org.knowm.xchart.BitmapEncoder.BitmapFormat.PNG);
+    return name;
+  }
+
   /** The paper's Figure 5: the three speed paddles red, green, blue, snapshots over the 10 s. */
   public String figureFive() throws IOException {
     List<SceneStrip.Part> parts = new ArrayList<>();

@@ -25,21 +25,60 @@ public final class OriginalFacts {
       String energy, String finalAngle) {}
 
   private final Map<String, Entry> entries;
+  private final double[][] paddleSeeds;
 
-  private OriginalFacts(Map<String, Entry> entries) {
+  private OriginalFacts(Map<String, Entry> entries, double[][] paddleSeeds) {
     this.entries = entries;
+    this.paddleSeeds = paddleSeeds;
   }
 
   /** The facts shipped with the report. */
   public static OriginalFacts load() {
-    try (InputStream in = OriginalFacts.class.getResourceAsStream("original.tsv")) {
-      if (in == null) {
-        throw new IllegalStateException("original.tsv missing from the report jar");
+    try (InputStream in = OriginalFacts.class.getResourceAsStream("original.tsv");
+        InputStream seeds = OriginalFacts.class.getResourceAsStream("original-paddle-seeds.tsv")) {
+      if (in == null || seeds == null) {
+        throw new IllegalStateException("original.tsv or original-paddle-seeds.tsv missing from the report jar");
       }
-      return parse(new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8)));
+      return new OriginalFacts(parse(reader(in)).entries, paddleSeeds(reader(seeds)));
     } catch (IOException e) {
       throw new UncheckedIOException(e);
     }
+  }
+
+  private static BufferedReader reader(InputStream in) {
+    return new BufferedReader(new InputStreamReader(in, StandardCharsets.UTF_8));
+  }
+
+  /**
+   * The original's best cost of paddle speed{@code k} (1..3) for randomSeed 1..30, by seed (docs/original.md
+   * section 14).
+   */
+  public double[] paddleSeeds(int k) {
+    return paddleSeeds[k - 1].clone();
+  }
+
+  /** original-paddle-seeds.tsv: seed, then the best cost of speed1, speed2, speed3; seeds 1..30 in order. */
+  static double[][] paddleSeeds(BufferedReader r) throws IOException {
+    java.util.List<double[]> rows = new java.util.ArrayList<>();
+    String line;
+    while ((line = r.readLine()) != null) {
+      if (line.isBlank() || line.startsWith("#")) {
+        continue;
+      }
+      String[] f = line.split("\t", -1);
+      if (f.length != 4 || Integer.parseInt(f[0]) != rows.size() + 1) {
+        throw new IOException("original-paddle-seeds.tsv: expected seed " + (rows.size() + 1) + " and 3 costs: "
+            + line);
+      }
+      rows.add(new double[] {Double.parseDouble(f[1]), Double.parseDouble(f[2]), Double.parseDouble(f[3])});
+    }
+    double[][] byK = new double[3][rows.size()];
+    for (int s = 0; s < rows.size(); s++) {
+      for (int k = 0; k < 3; k++) {
+        byK[k][s] = rows.get(s)[k];
+      }
+    }
+    return byK;
   }
 
   static OriginalFacts parse(BufferedReader r) throws IOException {
@@ -55,7 +94,7 @@ public final class OriginalFacts {
       }
       m.put(f[0], new Entry(f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]));
     }
-    return new OriginalFacts(m);
+    return new OriginalFacts(m, new double[3][0]);
   }
 
   /** The entry of {@code key} ({@code tadpole_highIters}), if the facts have one. */

@@ -67,12 +67,14 @@ public final class ResultsDocument {
     section(b, "intro");
 
     b.append("## The paper's claims\n\n| claim | verdict | measured |\n|---|---|---|\n");
-    for (Claims.Claim c : new Claims(groups).all()) {
+    for (Claims.Claim c : new Claims(groups, facts).all()) {
       b.append("| ").append(c.claim()).append(" | ").append(c.verdict()).append(" | ").append(c.evidence())
           .append(" |\n");
     }
     b.append('\n');
     section(b, "claims");
+
+    paddleSeeds(b, in);
 
     b.append("## The original's experiments\n\n");
     b.append("As the original ran them ([original.md, section 7](original.md#7-experiments)).\n\n");
@@ -146,6 +148,51 @@ public final class ResultsDocument {
       b.append("<details><summary>convergence</summary>\n\n![convergence of ").append(key).append("](images/")
           .append(chart).append(")\n\n</details>\n\n");
     }
+  }
+
+  /**
+   * Paddle speed1..3 over seeds 1..30 in both programs: the original's 30 fixed-seed runs (docs/original.md
+   * section 14) against swim2d's default engine (the original's CMA-ES, bit for bit) and Commons Math.
+   */
+  private void paddleSeeds(StringBuilder b, Inputs in) {
+    if (groups.get("paddle_speed1") == null) {
+      return;
+    }
+    b.append("## The paddle speeds over 30 seeds, both programs\n\n");
+    b.append("| experiment | program | seeds | median | quartiles | range | lower than the original's same seed |\n");
+    b.append("|---|---|---|---|---|---|---|\n");
+    for (int k = 1; k <= 3; k++) {
+      double[] original = facts.paddleSeeds(k);
+      org.swim2d.optimize.sweep.Quartiles o = org.swim2d.optimize.sweep.Quartiles.of(original);
+      b.append("| paddle speed").append(k).append(" | the original | 1..").append(original.length).append(" | ")
+          .append(Numbers.format(o.median())).append(" | ").append(Numbers.format(o.q1())).append(" / ")
+          .append(Numbers.format(o.q3())).append(" | ").append(Numbers.format(o.min())).append(" to ")
+          .append(Numbers.format(o.max())).append(" | |\n");
+      for (String variant : List.of("", ".strategy-commons")) {
+        RunGroup g = groups.get("paddle_speed" + k + variant);
+        if (g == null) {
+          continue;
+        }
+        org.swim2d.optimize.sweep.Quartiles q = org.swim2d.optimize.sweep.Quartiles.of(Claims.costs(g));
+        int lower = 0;
+        int paired = 0;
+        for (SeedRun r : g.runs()) {
+          if (r.seed() >= 1 && r.seed() <= original.length) {
+            paired++;
+            lower += r.evaluation().cost() < original[r.seed() - 1] ? 1 : 0;
+          }
+        }
+        b.append("| | swim2d").append(variant.isEmpty() ? " (Hansen's CMA-ES, the default)" : ", Commons Math")
+            .append(" | ").append(ConvergenceChart.seedList(g)).append(" | ").append(Numbers.format(q.median()))
+            .append(" | ").append(Numbers.format(q.q1())).append(" / ").append(Numbers.format(q.q3())).append(" | ")
+            .append(Numbers.format(q.min())).append(" to ").append(Numbers.format(q.max())).append(" | ")
+            .append(variant.isEmpty() ? lower + " of " + paired : "").append(" |\n");
+      }
+    }
+    b.append('\n');
+    figure(b, in, "seeds", "Best cost per seed, seeds 1..30: the original program (grey), swim2d (blue), swim2d "
+        + "with Commons Math (orange).");
+    section(b, "seeds");
   }
 
   private void comparisonTable(StringBuilder b) {

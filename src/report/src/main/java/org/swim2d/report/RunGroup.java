@@ -16,14 +16,20 @@ import java.util.stream.Stream;
  * @param character character id
  * @param experiment experiment name ({@code default} for the default one)
  * @param legacy legacy switches, empty for none
+ * @param strategy the CMA-ES engine when it is not the default ({@code commons}), else empty
  * @param runs by seed
  */
-public record RunGroup(String character, String experiment, String legacy, List<SeedRun> runs) {
+public record RunGroup(String character, String experiment, String legacy, String strategy, List<SeedRun> runs) {
   public RunGroup {
     runs = runs.stream().sorted(Comparator.comparingInt(SeedRun::seed)).toList();
     if (runs.isEmpty()) {
       throw new IllegalArgumentException(character + "_" + experiment + ": no seed runs");
     }
+  }
+
+  /** A group of the default engine. */
+  public RunGroup(String character, String experiment, String legacy, List<SeedRun> runs) {
+    this(character, experiment, legacy, "", runs);
   }
 
   /**
@@ -40,6 +46,12 @@ public record RunGroup(String character, String experiment, String legacy, List<
         }
       }
       throw new IOException(dir + ": no task of the sweep in " + parent + " belongs to this group");
+    }
+    String strategy = "";
+    int st = name.indexOf(".strategy-");
+    if (st >= 0) {
+      strategy = name.substring(st + ".strategy-".length());
+      name = name.substring(0, st);
     }
     String legacy = "";
     int l = name.indexOf(".legacy-");
@@ -58,7 +70,7 @@ public record RunGroup(String character, String experiment, String legacy, List<
         runs.add(SeedRun.read(p));
       }
     }
-    return new RunGroup(name.substring(0, u), name.substring(u + 1), legacy, runs);
+    return new RunGroup(name.substring(0, u), name.substring(u + 1), legacy, strategy, runs);
   }
 
   /** Every group under {@code root}, by name: a collected sweep's table, else every group folder. */
@@ -75,9 +87,13 @@ public record RunGroup(String character, String experiment, String legacy, List<
     return groups;
   }
 
-  /** {@code tadpole_highIters}, {@code humanFlyRefTraj_default.legacy-reaction-torque}. */
+  /**
+   * {@code tadpole_highIters}, {@code humanFlyRefTraj_default.legacy-reaction-torque},
+   * {@code paddle_speed2.strategy-commons}.
+   */
   public String key() {
-    return character + "_" + experiment + (legacy.isEmpty() ? "" : ".legacy-" + legacy);
+    return character + "_" + experiment + (legacy.isEmpty() ? "" : ".legacy-" + legacy)
+        + (strategy.isEmpty() ? "" : ".strategy-" + strategy);
   }
 
   /** The run with the lowest replayed cost, ties to the lower seed. */

@@ -56,7 +56,9 @@ final class SweepTable {
       }
       String legacy = v.getOrDefault("legacy", "");
       legacy = legacy == null || legacy.equals("none") ? "" : legacy;
-      String[] key = {v.get("character"), v.get("experiment"), legacy};
+      String strategy = v.getOrDefault("strategy", "");
+      strategy = strategy == null || !strategy.equals("commons") ? "" : strategy; // hansen, original: the default
+      String[] key = {v.get("character"), v.get("experiment"), legacy, strategy};
       String k = String.join("#", key);
       names.put(k, key);
       Path dir = root.resolve(v.get("folder"));
@@ -68,7 +70,7 @@ final class SweepTable {
     List<RunGroup> groups = new ArrayList<>();
     runs.forEach((k, list) -> {
       String[] key = names.get(k);
-      groups.add(new RunGroup(key[0], key[1], key[2], list));
+      groups.add(new RunGroup(key[0], key[1], key[2], key[3], list));
     });
     groups.sort(Comparator.comparing(RunGroup::key));
     return groups;

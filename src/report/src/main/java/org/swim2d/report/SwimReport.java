@@ -98,6 +98,7 @@ public final class SwimReport implements Runnable {
       for (String family : List.of("speed", "energy", "orientation")) {
         put(figures, "x-" + family, fig.paddleTraces(family));
       }
+      put(figures, "seeds", fig.paddleSeeds(OriginalFacts.load()));
       if (!noPictures) {
         put(figures, "fig5", fig.figureFive());
         put(figures, "tadpole", fig.tadpoleIterations());

@@ -24,14 +24,29 @@ class ClaimsTest {
   }
 
   @Test
-  void paddleSpeedComparesTheMedianWithTheOriginals(@TempDir Path root) throws Exception {
-    double[] costs = {600, 700, 650, 640, 800};
-    for (int s = 1; s <= 5; s++) {
-      SyntheticRuns.seed(root, "paddle_speed2", s, costs[s - 1], 8);
+  void paddleSpeedComparesThirtySeedsWithTheOriginalsSameSeedsAndShowsCommons(@TempDir Path root) throws Exception {
+    // The original's speed2 over randomSeed 1..30: median 780.9 (docs/original.md section 14).
+    double[] original = OriginalFacts.load().paddleSeeds(2);
+    assertEquals(30, original.length);
+    assertEquals(798.4, original[0]);
+    for (int s = 1; s <= 30; s++) {
+      // Ours: 5 below the original's same seed, and overall 1 % above its median.
+      SyntheticRuns.seed(root, "paddle_speed2", s, s <= 5 ? original[s - 1] - 1 : 788.7, 8);
+      SyntheticRuns.seed(root, "paddle_speed2.strategy-commons", s, 700 + s, 8);
     }
     Claims.Claim c = claims(root).paddleSpeed(2);
-    assertEquals(Boolean.TRUE, c.met(), c.evidence());
-    assertTrue(c.evidence().startsWith("median 650.0"), c.evidence());
+    assertEquals(Boolean.FALSE, c.met(), c.evidence());
+    assertTrue(c.evidence().startsWith("median 788.7 (quartiles "), c.evidence());
+    assertTrue(c.evidence().contains("against the original's 780.9 (quartiles 701.7 / 792.6, 595.6 to 804.9)"),
+        c.evidence());
+    assertTrue(c.evidence().contains("lower than the original's same seed on 5 of 30"), c.evidence());
+    assertTrue(c.evidence().contains("Commons Math: 715.5"), c.evidence());
+    assertTrue(c.claim().endsWith("at most the original's over the same seeds (780.9)"), c.claim());
+
+    for (int s = 1; s <= 30; s++) {
+      SyntheticRuns.seed(root, "paddle_speed2", s, 700, 8);
+    }
+    assertEquals(Boolean.TRUE, claims(root).paddleSpeed(2).met());
     assertNull(claims(root).paddleSpeed(1).met(), "no runs: not checked, never met");
   }
 
@@ -44,6 +59,6 @@ class ClaimsTest {
   }
 
   private static Claims claims(Path root) throws Exception {
-    return new Claims(ResultsDocument.byKey(RunGroup.readAll(root)));
+    return new Claims(ResultsDocument.byKey(RunGroup.readAll(root)), OriginalFacts.load());
   }
 }

@@ -49,15 +49,20 @@ class SweepSpecTest {
   @Test
   void thePaperSpecHoldsTheRunsOfTheReproduction() {
     SweepSpec s = SweepSpec.read(Cli.root().resolve("sweeps/paper.json"), LIBRARY, t -> { });
-    assertEquals(120, s.tasks().size());
-    assertEquals(24, s.cells().size());
+    // 21 experiments x 5 seeds, and the paddle speeds x 30 seeds x 2 engines.
+    assertEquals(21 * 5 + 3 * 30 * 2, s.tasks().size());
+    assertEquals(27, s.cells().size());
     assertEquals("humanCrawl_default/seed1", s.tasks().get(0).name());
     assertTrue(s.cells().contains("humanFlyRefTraj_default.legacy-reaction-torque"), s.cells().toString());
     assertTrue(s.cells().contains("humanFlyRefTraj_default"), "the legacy switch is named only where it is set");
-    assertTrue(s.cells().contains("paddle_speed2"));
-    assertEquals("tadpole_lowIters/seed5", s.tasks().get(119).name());
-    assertEquals(List.of("humanFlyRefTraj", "--strategy", "commons", "--legacy", "reaction-torque", "--seed", "3"),
+    assertTrue(s.cells().contains("paddle_speed2"), "the default engine is not named");
+    assertTrue(s.cells().contains("paddle_speed2.strategy-commons"));
+    assertEquals("tadpole_lowIters/seed5", s.tasks().get(s.tasks().size() - 1).name());
+    assertEquals(List.of("humanFlyRefTraj", "--legacy", "reaction-torque", "--seed", "3"),
         s.tasks().stream().filter(t -> t.name().equals("humanFlyRefTraj_default.legacy-reaction-torque/seed3"))
+            .findFirst().orElseThrow().optimizeArguments());
+    assertEquals(List.of("paddle", "speed3", "--strategy", "commons", "--seed", "30"),
+        s.tasks().stream().filter(t -> t.name().equals("paddle_speed3.strategy-commons/seed30"))
             .findFirst().orElseThrow().optimizeArguments());
   }
 
