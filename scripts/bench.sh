@@ -71,10 +71,10 @@ timed() {
 ORIGINAL_TADPOLE_HIGHITERS_S=4.53
 engine() {
   echo "engine 1/3: one restart, 1 vs 2 threads and the checkpoint, side by side in one JVM (EngineScaling) ..." >&2
-  for c in "tadpole highIters" "humanFlySwim -"; do
-    # shellcheck disable=SC2086
-    java -cp "$jar" org.swim2d.bench.EngineScaling $c "${ENGINE_ROUNDS:-5}" >>"$out/engine.txt" 2>"$out/engine.log"
-  done
+  # One restart each: tadpole highIters as configured (50 generations); humanFlySwim's first 30 generations (a whole
+  # restart is 200, three minutes on one thread).
+  java -cp "$jar" org.swim2d.bench.EngineScaling tadpole highIters "${ENGINE_ROUNDS:-5}" >>"$out/engine.txt" 2>"$out/engine.log"
+  java -cp "$jar" org.swim2d.bench.EngineScaling humanFlySwim - "${ENGINE_ROUNDS:-5}" 30 >>"$out/engine.txt" 2>>"$out/engine.log"
   awk -F'\t' '$1=="SCALING" {printf "one restart of %s %s (%d evaluations): %.0f evaluations/s on 1 thread, %.0f on 2: %.2fx (goal >= 1.8); a checkpoint after every generation: %+.2f %% of the run (goal < 1 %%)\n", $2, $3, $4, $5, $6, $7, 100 * $8}' "$out/engine.txt"
   echo "engine 2/3: tadpole highIters --seed 1, whole command, warm-up thread on and off, 5 alternating rounds ..." >&2
   for round in 1 2 3 4 5; do

@@ -41,7 +41,8 @@ public record RunGroup(String character, String experiment, String legacy, Strin
     Path parent = dir.toAbsolutePath().getParent();
     if (parent != null && SweepTable.isSweep(parent)) {
       for (RunGroup g : SweepTable.read(parent)) {
-        if (g.key().equals(name)) {
+        Path cell = g.runs().get(0).dir().toAbsolutePath().normalize().getParent();
+        if (cell.equals(dir.toAbsolutePath().normalize())) { // the group whose seed folders are in dir
           return g;
         }
       }

@@ -30,18 +30,20 @@ class ClaimsTest {
     assertEquals(30, original.length);
     assertEquals(798.4, original[0]);
     for (int s = 1; s <= 30; s++) {
-      // Ours: 5 below the original's same seed, and overall 1 % above its median.
+      // Ours: seeds 1..5 just below the original's same seed, the others at 788.7 (below 8 more of its seeds);
+      // the median 1 % above the original's.
       SyntheticRuns.seed(root, "paddle_speed2", s, s <= 5 ? original[s - 1] - 1 : 788.7, 8);
       SyntheticRuns.seed(root, "paddle_speed2.strategy-commons", s, 700 + s, 8);
     }
     Claims.Claim c = claims(root).paddleSpeed(2);
     assertEquals(Boolean.FALSE, c.met(), c.evidence());
     assertTrue(c.evidence().startsWith("median 788.7 (quartiles "), c.evidence());
-    assertTrue(c.evidence().contains("against the original's 780.9 (quartiles 701.7 / 792.6, 595.6 to 804.9)"),
+    // Quartiles of type 7 on both sides (docs/original.md section 14 quotes the original's of type 6: 701.7 / 792.6).
+    assertTrue(c.evidence().contains("against the original's 781.0 (quartiles 708.3 / 792.5, 595.6 to 804.9)"),
         c.evidence());
-    assertTrue(c.evidence().contains("lower than the original's same seed on 5 of 30"), c.evidence());
+    assertTrue(c.evidence().contains("lower than the original's same seed on 13 of 30"), c.evidence());
     assertTrue(c.evidence().contains("Commons Math: 715.5"), c.evidence());
-    assertTrue(c.claim().endsWith("at most the original's over the same seeds (780.9)"), c.claim());
+    assertTrue(c.claim().endsWith("at most the original's over the same seeds (781.0)"), c.claim());
 
     for (int s = 1; s <= 30; s++) {
       SyntheticRuns.seed(root, "paddle_speed2", s, 700, 8);

@@ -34,8 +34,11 @@ class ReportCommandTest {
     assertEquals(0, SwimReport.run("report", "--runs", runs.toString(), "--params", tmp.resolve("params").toString(),
         "--docs", docs.toString(), "--no-pictures"));
     String md = Files.readString(docs.resolve("results.md"));
-    assertTrue(md.contains("| paddle speed1: median cost over the seeds below the original's median 265.9 | "
-        + "**holds** |"), md);
+    assertTrue(md.contains("| paddle speed1: median best cost over seeds 1..30 at most the original's over the same "
+        + "seeds (256.7) | **holds** |"), md);
+    assertTrue(md.contains("## The paddle speeds over 30 seeds, both programs"), md);
+    assertTrue(md.contains("| paddle speed2 | the original | 1..30 | 781.0 | 708.3 / 792.5 | 595.6 to 804.9 | |"), md);
+    assertTrue(Files.size(docs.resolve("images/paddle-speed-seeds.png")) > 1000);
     assertTrue(md.contains("A sentence of commentary."));
     assertTrue(md.contains("| paddle_speed1 | `pd-sign` | 1 | 101.5 | 150.0 | +48.50 (+47.78 %)"), md);
     assertTrue(Files.size(docs.resolve("images/convergence-paddle_speed3.png")) > 1000);

@@ -37,8 +37,9 @@ class SweepTableTest {
             1, "completed", 9.5)) + "\n");
     Files.createDirectories(tmp.resolve("figures")); // a sweep folder holds more than group folders
     List<RunGroup> groups = RunGroup.readAll(tmp);
-    assertEquals(List.of("humanFlyRefTraj_default.legacy-reaction-torque", "paddle_speed1"),
-        groups.stream().map(RunGroup::key).toList());
+    // The rows ran Commons Math: a non-default engine is part of a group's key.
+    assertEquals(List.of("humanFlyRefTraj_default.legacy-reaction-torque.strategy-commons",
+        "paddle_speed1.strategy-commons"), groups.stream().map(RunGroup::key).toList());
     RunGroup paddle = groups.get(1);
     assertEquals(List.of(1, 2), paddle.seeds());
     assertEquals(2, paddle.best().seed());
