@@ -75,7 +75,7 @@ engine() {
   # restart is 200, three minutes on one thread).
   java -cp "$jar" org.swim2d.bench.EngineScaling tadpole highIters "${ENGINE_ROUNDS:-5}" >>"$out/engine.txt" 2>"$out/engine.log"
   java -cp "$jar" org.swim2d.bench.EngineScaling humanFlySwim - "${ENGINE_ROUNDS:-5}" 30 >>"$out/engine.txt" 2>>"$out/engine.log"
-  awk -F'\t' '$1=="SCALING" {printf "one restart of %s %s (%d evaluations): %.0f evaluations/s on 1 thread, %.0f on 2: %.2fx (goal >= 1.8); a checkpoint after every generation: %+.2f %% of the run (goal < 1 %%)\n", $2, $3, $4, $5, $6, $7, 100 * $8}' "$out/engine.txt"
+  awk -F'\t' '$1=="SCALING" {printf "one restart of %s %s (%d evaluations): %.0f evaluations/s on 1 thread, %.0f on 2: %.2fx (goal >= 1.8); a checkpoint after every generation: %.3f %% of the run on the search thread (goal < 1 %%; wall time with and without a run folder: %+.2f %%, median of rounds)\n", $2, $3, $4, $5, $6, $7, 100 * $9, 100 * $8}' "$out/engine.txt"
   echo "engine 2/3: tadpole highIters --seed 1, whole command, warm-up thread on and off, 5 alternating rounds ..." >&2
   for round in 1 2 3 4 5; do
     for w in true false; do

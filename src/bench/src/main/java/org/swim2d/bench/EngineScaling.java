@@ -31,8 +31,10 @@ import org.swim2d.optimize.search.SearchSettings;
  * every variant of a round gives the same result (checked), so they do the same work.
  *
  * <p>Usage: {@code EngineScaling <character> [experiment|-] [rounds] [iterations]}; prints one {@code ROUND} line a
- * round and {@code SCALING character experiment evaluations evals_per_s_1 evals_per_s_2 ratio checkpoint_overhead}
- * (medians over the rounds).
+ * round and {@code SCALING character experiment evaluations evals_per_s_1 evals_per_s_2 ratio checkpoint_overhead
+ * checkpoint_share}: medians over the rounds, except the last, the time the search's thread spent in the
+ * journal's calls over the whole time of the runs with a run folder (a direct count, where the wall-time
+ * difference of two runs is buried in the machine's noise).
  */
 public final class EngineScaling {
   private EngineScaling() {}
@@ -83,8 +85,9 @@ public final class EngineScaling {
     double two = median(results, r -> n / r[1]);
     double ratio = median(results, r -> r[0] / r[1]);
     double overhead = median(results, r -> r[2] / r[0] - 1);
-    System.out.printf(Locale.ROOT, "SCALING\t%s\t%s\t%d\t%.1f\t%.1f\t%.3f\t%.5f%n", id, exp.name(), n, one, two, ratio,
-        overhead);
+    double withFolder = results.stream().mapToDouble(r -> r[2]).sum();
+    System.out.printf(Locale.ROOT, "SCALING\t%s\t%s\t%d\t%.1f\t%.1f\t%.3f\t%.5f\t%.6f%n", id, exp.name(), n, one, two,
+        ratio, overhead, INSIDE.get() / 1e9 / withFolder);
     deleteAll(scratch);
   }
 
@@ -93,11 +96,40 @@ public final class EngineScaling {
         listener == null ? SearchListener.NONE : listener, new Cancellation(), ResumePoint.NONE);
   }
 
-  /** As the command line runs it: a RunJournal keeping the folder a checkpoint after every generation. */
+  /** Nanoseconds the search's thread spent in the journal's calls, over the rounds. */
+  private static final java.util.concurrent.atomic.AtomicLong INSIDE = new java.util.concurrent.atomic.AtomicLong();
+
+  /**
+   * As the command line runs it: a RunJournal keeping the folder a checkpoint after every generation, its calls
+   * timed (what the search's thread spends on the checkpoint; the state itself is written by the journal's own
+   * writer thread).
+   */
   private static SearchResult runWithJournal(Evaluator evaluator, SearchSettings s, RunDirectory dir,
       RunRecord record) {
     try (RunJournal journal = new RunJournal(dir, record, evaluator, ResumePoint.NONE, List.of(), null)) {
-      return run(evaluator, s, journal);
+      SearchListener timed = new SearchListener() {
+        @Override
+        public void onGeneration(org.swim2d.optimize.search.GenerationStats g) {
+          long t0 = System.nanoTime();
+          journal.onGeneration(g);
+          INSIDE.addAndGet(System.nanoTime() - t0);
+        }
+
+        @Override
+        public void onCheckpoint(org.swim2d.optimize.search.RestartState state) {
+          long t0 = System.nanoTime();
+          journal.onCheckpoint(state);
+          INSIDE.addAndGet(System.nanoTime() - t0);
+        }
+
+        @Override
+        public void onRestartDone(org.swim2d.optimize.search.RestartResult r) {
+          long t0 = System.nanoTime();
+          journal.onRestartDone(r);
+          INSIDE.addAndGet(System.nanoTime() - t0);
+        }
+      };
+      return run(evaluator, s, timed);
     }
   }
 

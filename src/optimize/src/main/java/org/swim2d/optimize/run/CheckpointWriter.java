@@ -9,13 +9,16 @@ import java.util.concurrent.atomic.AtomicReference;
 import org.swim2d.optimize.search.RestartState;
 
 /**
- * Writes the restarts' checkpoints on a thread of its own, so a generation's worker never waits for the file
- * system: {@link #offer} hands over the newest state (a value) and returns. Should the disk be slower than the
- * generations, only each restart's newest state is written, which is what {@code --resume} reads anyway; the
- * history row of every generation is written by the search's thread before, so a row may only run ahead of the
- * state, and a resume drops such rows and writes them again.
+ * Does a running optimization's file writing on a thread of its own, in the order it is asked for, so a
+ * generation's worker never waits for the file system (on this machine's ext4 an append can stall for
+ * milliseconds while the journal commits another file's flush). {@link #offer} hands over a restart's newest state
+ * (a value); should the disk be slower than the generations, only each restart's newest state is written, which
+ * is what {@code --resume} reads anyway. {@link #write} queues any other write (a history row, run.json's
+ * progress), never skipped; a history row queued before a state is written before it, so a row may only run ahead
+ * of the state, and a resume drops such rows and writes them again.
  *
- * @implNote Thread-safe. A failure to write is reported by the next {@link #offer} or {@link #drain}.
+ * @implNote Thread-safe. A failure to write is reported by the next {@link #offer}, {@link #write} or
+ * {@link #drain}; the writes after it are skipped.
  */
 final class CheckpointWriter implements AutoCloseable {
   private final RunDirectory dir;
@@ -33,26 +36,41 @@ final class CheckpointWriter implements AutoCloseable {
 
   /** Schedules {@code state} to be written, replacing any older state of its restart not yet written. */
   void offer(RestartState state) {
-    rethrow();
     AtomicReference<RestartState> slot = newest.computeIfAbsent(state.restart(), k -> new AtomicReference<>());
     if (slot.getAndSet(state) == null) { // nothing of this restart queued yet: queue one write
-      thread.execute(() -> {
+      write(() -> {
         RestartState s = slot.getAndSet(null);
-        if (s != null && failure.get() == null) {
-          try {
-            dir.writeState(s);
-          } catch (RuntimeException e) {
-            failure.compareAndSet(null, e);
-          }
+        if (s != null) {
+          dir.writeState(s);
         }
       });
+    } else {
+      rethrow();
     }
   }
 
-  /** Waits until every state offered so far is written. */
+  /** Queues a write; it runs after everything queued before it. */
+  void write(Runnable io) {
+    rethrow();
+    thread.execute(() -> {
+      if (failure.get() == null) {
+        try {
+          io.run();
+        } catch (RuntimeException e) {
+          failure.compareAndSet(null, e);
+        }
+      }
+    });
+  }
+
+  /** Waits until everything queued so far is written. */
   void drain() {
     try {
-      thread.submit(() -> {}).get();
+      if (thread.isShutdown()) {
+        thread.awaitTermination(Long.MAX_VALUE, java.util.concurrent.TimeUnit.NANOSECONDS);
+      } else {
+        thread.submit(() -> {}).get();
+      }
     } catch (InterruptedException e) {
       Thread.currentThread().interrupt();
     } catch (ExecutionException e) {

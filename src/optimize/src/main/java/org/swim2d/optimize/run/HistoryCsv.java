@@ -29,12 +29,16 @@ public final class HistoryCsv {
   private HistoryCsv() {}
 
   public static void write(Path file, List<GenerationStats> rows) {
-    AtomicFiles.writeText(file, out -> {
-      out.write(HEADER + "\n");
-      for (GenerationStats g : rows) {
-        out.write(row(g));
-      }
-    });
+    AtomicFiles.writeString(file, text(rows));
+  }
+
+  /** The whole file's text. */
+  static String text(List<GenerationStats> rows) {
+    StringBuilder b = new StringBuilder(HEADER).append('\n');
+    for (GenerationStats g : rows) {
+      b.append(row(g));
+    }
+    return b.toString();
   }
 
   /** One row with its line end. */

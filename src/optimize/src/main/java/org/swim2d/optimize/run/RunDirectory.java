@@ -168,9 +168,12 @@ public final class RunDirectory {
     HistoryCsv.write(file(HISTORY), rows);
   }
 
-  /** history.csv holding {@code rows} (by restart, then generation), open for appending the next ones. */
+  /**
+   * history.csv holding {@code rows} (by restart, then generation), open for appending the next ones. Replaced
+   * atomically but not forced to the disk: the rows appended next are not either.
+   */
   public HistoryLog openHistory(List<GenerationStats> rows) {
-    writeHistory(rows);
+    AtomicFiles.replaceBytes(file(HISTORY), HistoryCsv.text(rows).getBytes(java.nio.charset.StandardCharsets.UTF_8));
     return new HistoryLog(file(HISTORY));
   }
 
@@ -285,8 +288,22 @@ public final class RunDirectory {
   }
 
   public void writeRunInfo(RunInfo info) {
+    writeRunInfo(info, true);
+  }
+
+  /**
+   * run.json; {@code durable} forces it to the disk before the rename (the final record), else it is only
+   * replaced atomically (the progress written while the run goes: a flush to the disk stalls every other write of
+   * the file system for milliseconds, the history rows included).
+   */
+  public void writeRunInfo(RunInfo info, boolean durable) {
     try {
-      AtomicFiles.writeBytes(file(RUN_JSON), JSON.writeValueAsBytes(info));
+      byte[] bytes = JSON.writeValueAsBytes(info);
+      if (durable) {
+        AtomicFiles.writeBytes(file(RUN_JSON), bytes);
+      } else {
+        AtomicFiles.replaceBytes(file(RUN_JSON), bytes);
+      }
     } catch (JsonProcessingException e) {
       throw new UncheckedIOException(e);
     }

@@ -19,8 +19,8 @@ import org.swim2d.optimize.search.StopReason;
 /**
  * Keeps a run folder a checkpoint of the search it watches, so a run killed at any moment resumes from the last
  * complete generation: run.json when the run starts (status running), a flushed history.csv row and the
- * restart's state file after every generation (in that order; the state on a thread of its own,
- * {@link CheckpointWriter}), params.csv and run.json after every completed
+ * restart's state file after every generation (in that order, on a writer thread of their own so no worker waits
+ * for the disk: {@link CheckpointWriter}), params.csv and run.json after every completed
  * restart (and run.json's progress at most once a second), and everything at the end ({@link #finish}). The
  * command line and the GUI's Optimize panel both run through here, so their folders are the same.
  *
@@ -78,7 +78,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
   @Override
   public void onGeneration(GenerationStats stats) {
     rows.add(stats);
-    log.append(stats);
+    checkpoints.write(() -> log.append(stats));
   }
 
   @Override
@@ -98,10 +98,11 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     done.add(r);
     running.remove(r.restart());
     SearchResult so = new SearchResult(done, true);
-    dir.writeParams(record.character().layout(), so.bestVector(), record.metadata(so.bestCost()));
+    double[] best = so.bestVector();
+    Map<String, String> metadata = record.metadata(so.bestCost());
+    checkpoints.write(() -> dir.writeParams(record.character().layout(), best, metadata));
     writeRunInfo(RunOutcome.RUNNING);
-    checkpoints.drain(); // its last state must not land after the removal
-    dir.deleteState(r.restart());
+    checkpoints.write(() -> dir.deleteState(r.restart())); // after its last state and the run.json that keeps it
   }
 
   /**
@@ -110,9 +111,9 @@ public final class RunJournal implements SearchListener, AutoCloseable {
    * convergence.png. Returns the winner's evaluation, or null if nothing was evaluated.
    */
   public EpisodeResult finish(SearchResult result, String plotTitle) {
-    log.close();
     checkpoints.drain();
     checkpoints.close();
+    log.close();
     EpisodeResult best = null;
     Map<String, Double> terms = Map.of();
     if (result.best().isPresent()) {
@@ -139,15 +140,18 @@ public final class RunJournal implements SearchListener, AutoCloseable {
 
   @Override
   public void close() {
-    log.close();
+    checkpoints.drain();
     checkpoints.close();
+    log.close();
   }
 
+  /** run.json's progress, a snapshot taken now, written on the writer thread (atomic, not forced to the disk). */
   private void writeRunInfo(String status) {
     List<RestartResult> all = new ArrayList<>(done);
     all.addAll(running.values());
-    SearchResult so = new SearchResult(all, true);
-    dir.writeRunInfo(RunInfo.of(record.subject(), record.search(), RunOutcome.of(so, Map.of(), status), times()));
+    RunInfo info = RunInfo.of(record.subject(), record.search(),
+        RunOutcome.of(new SearchResult(all, true), Map.of(), status), times());
+    checkpoints.write(() -> dir.writeRunInfo(info, false));
     lastProgress = System.nanoTime();
   }
 

@@ -19,6 +19,13 @@ public final class Versions {
 
   /** Name to version, e.g. {@code swim2d=0.1.0-SNAPSHOT, commons-math3=3.6.1, java=17.0.15+6-...}. */
   public static Map<String, String> all() {
+    return ALL;
+  }
+
+  /** Read once: run.json's progress is rewritten every second while a run goes. */
+  private static final Map<String, String> ALL = read();
+
+  private static Map<String, String> read() {
     Properties p = new Properties();
     try (InputStream in = Versions.class.getResourceAsStream(RESOURCE)) {
       if (in == null) {
@@ -33,8 +40,9 @@ public final class Versions {
     out.put("java", System.getProperty("java.runtime.version", System.getProperty("java.version")));
     out.put("java.vendor", System.getProperty("java.vendor"));
     out.put("os", System.getProperty("os.name") + " " + System.getProperty("os.arch"));
-    return out;
+    return java.util.Collections.unmodifiableMap(out);
   }
+
 
   /** This project's version. */
   public static String project() {
