@@ -91,7 +91,26 @@ engine() {
   done
   col() { awk -v c="$2" '{print $c}' "$out/$1.txt" | median; }
   awk -v on="$(col th-true 1)" -v off="$(col th-false 1)" -v cpu="$(col th-true 2)" -v o="$ORIGINAL_TADPOLE_HIGHITERS_S" 'BEGIN {
-    printf "tadpole highIters --seed 1 end to end: %.2f s wall (%.2f s CPU; warm-up off: %.2f s) against the original'"'"'s %.2f s: %.2fx (goal <= 0.6x)\n", on, cpu, off, o, on / o }'
+    printf "tadpole highIters --seed 1 end to end: %.2f s wall (%.2f s CPU; warm-up off: %.2f s); the original'"'"'s %.2f s was measured on another machine: %.2fx as is\n", on, cpu, off, o, on / o }'
+  if [ -n "${BASELINE:-}" ]; then
+    # Side by side with an earlier swim2d (BASELINE=80c3857: the commit the original was measured against, 3.65 s
+    # to its 4.53 s), built from git in a scratch work tree, alternating fresh JVMs on this machine.
+    echo "engine 2b/3: side by side with swim2d $BASELINE (built in $out/baseline) ..." >&2
+    git worktree add --detach "$out/baseline" "$BASELINE" >/dev/null 2>&1
+    (cd "$out/baseline" && mvn -B -q -DskipTests package >"$out/baseline-build.log" 2>&1)
+    base="$out/baseline/dist/swim-optimize.jar"
+    for round in 1 2 3 4 5 6 7; do
+      for v in new base; do
+        j=$opt; [ "$v" = base ] && j=$base
+        rm -rf "$out/side-$v"
+        read -r wall cpu < <(timed "$out/side-$v.log" java -jar "$j" tadpole highIters --seed 1 --quiet --out "$out/side-$v")
+        echo "$wall $cpu" >>"$out/side-$v.txt"
+      done
+    done
+    git worktree remove --force "$out/baseline" >/dev/null 2>&1 || true
+    awk -v n="$(col side-new 1)" -v b="$(col side-base 1)" -v o="$ORIGINAL_TADPOLE_HIGHITERS_S" -v rev="$BASELINE" 'BEGIN {
+      printf "side by side, medians of 7 alternating runs: this build %.2f s, swim2d %s %.2f s: %.2fx; that build took 3.65 s against the original'"'"'s %.2f s (measured side by side), so this build is %.2fx the original (goal <= 0.6x)\n", n, rev, b, n / b, o, n / b * 3.65 / o }'
+  fi
   echo "engine 3/3: the fixed cost of a short run (medians of the same 5 rounds) ..." >&2
   awk -v v="$(col version 1)" -v on="$(col one-true 1)" -v off="$(col one-false 1)" -v con="$(col one-true 2)" -v coff="$(col one-false 2)" 'BEGIN {
     printf "fixed cost: java -jar swim-optimize.jar --version %.2f s; tadpole highIters --iterations 1 (14 evaluations and the run folder) %.2f s wall, %.2f s CPU with the warm-up, %.2f s wall, %.2f s CPU without\n", v, on, con, off, coff }'
