@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The with-and-without runs of each correction of docs/original.md section 0 (the reproduction), outside the 15-minute
-# budget of reproduce-paper.sh: every experiment below runs with seeds 1..5 under `--legacy <switch>`; its
+# The with-and-without runs of each correction of docs/original.md section 0 (the reproduction), apart from
+# the runs of reproduce-paper.sh: every experiment below runs with seeds 1..5 under `--legacy <switch>`; its
 # corrected twin (and a legacy run reproduce-paper.sh already made) is copied from runs/paper when that has it,
 # else run here too.
 # Writes docs/data/corrections.csv (medians over the seeds) and regenerates docs/results.md.

@@ -5,7 +5,7 @@
 # table; keeps the best run of each experiment of the default engine in params/, traces it, and regenerates
 # docs/results.md and docs/images/ with dist/swim-report.jar from the collected table.
 #
-#   scripts/reproduce-paper.sh               # everything (about 7 minutes on 2 quiet cores, see docs/results.md)
+#   scripts/reproduce-paper.sh               # everything (about 25 minutes on 2 quiet cores, see docs/results.md)
 #   JOBS=4 scripts/reproduce-paper.sh        # another pool size; the results do not depend on it
 #   RESUME=1 scripts/reproduce-paper.sh      # continue an interrupted reproduction (completed tasks are kept)
 #   SKIP_RUNS=1 scripts/reproduce-paper.sh   # only the table, params/ and the report, from the runs in $OUT

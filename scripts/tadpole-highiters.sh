@@ -22,10 +22,10 @@ for seed in $(seq "$first" "$last"); do
   java -jar "$jar" tadpole highIters --seed "$seed" --out "$out/seed$seed" --quiet >"$out/seed$seed.log" 2>&1
   t1=$(date +%s%N)
   java -jar "$jar" evaluate tadpole highIters "$out/seed$seed/params.csv" --json >"$out/seed$seed.json"
-  read -r cost x v hit < <(python3 -c '
-import json, sys
-d = json.load(open(sys.argv[1]))
-print(d["cost"], d["final_x"], d["mean_speed"], int(abs(d["final_x"] - 5) <= 0.01))' "$out/seed$seed.json")
+  json=$(cat "$out/seed$seed.json")
+  field() { sed -E "s/.*\"$1\":([^,}]*).*/\1/" <<<"$json"; }
+  cost=$(field cost) x=$(field final_x) v=$(field mean_speed)
+  hit=$(awk -v x="$x" 'BEGIN { d = x - 5; if (d < 0) d = -d; print (d <= 0.01) ? 1 : 0 }')
   hits=$((hits + hit))
   total=$((total + 1))
   printf '%-5s %-12.4g %-10.4f %-10.3f %-8.1f %s\n' "$seed" "$cost" "$x" "$v" "$(( (t1 - t0) / 1000000 ))e-3" \

@@ -369,7 +369,7 @@ public record SweepSpec(Path file, String name, String description, JsonNode jso
         String v = values.get(k);
         if (v == null) {
           v = switch (k) {
-            case STRATEGY -> "commons";
+            case STRATEGY -> "hansen"; // the default engine (SearchSettings.Strategy.HANSEN)
             case ITERATIONS -> Integer.toString(experiment.iterations());
             case POPULATION -> Integer.toString(experiment.population() == 0
                 ? SearchSettings.defaultPopulation(character.layout().size()) : experiment.population());

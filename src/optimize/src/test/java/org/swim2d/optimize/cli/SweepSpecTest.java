@@ -64,6 +64,14 @@ class SweepSpecTest {
     assertEquals(List.of("paddle", "speed3", "--strategy", "commons", "--seed", "30"),
         s.tasks().stream().filter(t -> t.name().equals("paddle_speed3.strategy-commons/seed30"))
             .findFirst().orElseThrow().optimizeArguments());
+    // results.csv's strategy column: the engine the task runs, the default where the grid names none.
+    assertEquals("hansen", task(s, "paddle_speed3/seed30").columns().get("strategy"));
+    assertEquals("hansen", task(s, "humanCrawl_default/seed1").columns().get("strategy"));
+    assertEquals("commons", task(s, "paddle_speed3.strategy-commons/seed30").columns().get("strategy"));
+  }
+
+  private static SweepTask task(SweepSpec s, String name) {
+    return s.tasks().stream().filter(t -> t.name().equals(name)).findFirst().orElseThrow();
   }
 
   @Test
