@@ -64,15 +64,14 @@ public final class Figures {
    * IQR, crosses beyond; {@code paddle-speed-seeds.png}. Left out unless the runs have every speed.
    */
   public String paddleSeeds(OriginalFacts facts) throws IOException {
-    org.knowm.xchart.BoxChart chart = new org.knowm.xchart.BoxChartBuilder().width(900).height(480)
+    org.knowm.xchart.BoxChart chart = new org.knowm.xchart.BoxChartBuilder().width(1000).height(480)
         .title("paddle speed1..3: best cost over seeds 1..30, the original program and swim2d")
         .xAxisTitle("experiment and program").yAxisTitle("best cost").build();
     org.knowm.xchart.style.BoxStyler s = chart.getStyler();
     // XChart's N_LESS_1_PLUS_1 is type 7 (the quartiles of summary.csv and the claims); its N_LESS_1 is not.
     s.setBoxplotCalCulationMethod(org.knowm.xchart.style.BoxStyler.BoxplotCalCulationMethod.N_LESS_1_PLUS_1);
     s.setChartBackgroundColor(Color.WHITE).setLegendVisible(false).setAntiAlias(true);
-    s.setXAxisLabelRotation(20);
-    s.setSeriesColors(new Color[] {new Color(150, 150, 150), new Color(120, 150, 220), new Color(230, 160, 90)});
+    s.setXAxisLabelRotation(30);
     double min = Double.POSITIVE_INFINITY;
     double max = Double.NEGATIVE_INFINITY;
     for (int k = 1; k <= 3; k++) {
@@ -82,12 +81,12 @@ public final class Figures {
       }
       RunGroup commons = groups.get("paddle_speed" + k + ".strategy-commons");
       double[][] boxes = {facts.paddleSeeds(k), Claims.costs(ours), commons == null ? null : Claims.costs(commons)};
-      String[] names = {"original", "swim2d", "swim2d, Commons"};
+      String[] names = {"original", "swim2d", "swim2d Commons"};
       for (int b = 0; b < 3; b++) {
         if (boxes[b] == null) {
           continue;
         }
-        chart.addSeries("speed" + k + ", " + names[b] + " (" + boxes[b].length + ")", boxes[b]);
+        chart.addSeries("speed" + k + " " + names[b], boxes[b]);
         for (double v : boxes[b]) {
           min = Math.min(min, v);
           max = Math.max(max, v);

@@ -190,8 +190,8 @@ public final class ResultsDocument {
       }
     }
     b.append('\n');
-    figure(b, in, "seeds", "Best cost per seed, seeds 1..30: the original program (grey), swim2d (blue), swim2d "
-        + "with Commons Math (orange).");
+    figure(b, in, "seeds", "Best cost over seeds 1..30, a box per program: the original, swim2d (its default engine) and swim2d "
+        + "with Commons Math; the box spans the quartiles, the red line is the median, whiskers reach 1.5 IQR.");
     section(b, "seeds");
   }
 
