@@ -32,7 +32,7 @@ for a in "$@"; do
   esac
 done
 
-out=${BENCH_OUT:-runs/bench-$(date +%Y%m%d-%H%M%S)}
+out=$(realpath -m "${BENCH_OUT:-runs/bench-$(date +%Y%m%d-%H%M%S)}")
 mkdir -p "$out"
 jar=src/bench/target/benchmarks.jar
 opt=dist/swim-optimize.jar
