@@ -8,7 +8,7 @@
 #      the optimizer's overhead (time outside episodes); the default engine: one restart's evaluations per second
 #      on 2 threads over 1 (tadpole highIters, humanFlySwim) and the per-generation checkpoint's cost, side by side
 #      in one JVM (EngineScaling); tadpole highIters end to end against the original's 4.53 s, and the fixed cost
-#      of a short run with and without the warm-up thread (alternating fresh JVMs);
+#      of a short run, plain and with a class-data archive (JDK CDS), in alternating fresh JVMs;
 #   3. the outside check: evaluate tadpole params/tadpole.csv --seconds 3601 minus --seconds 1801, each in a fresh
 #      JVM, against bare JBox2D timed the same way.
 #
@@ -76,22 +76,31 @@ engine() {
   java -cp "$jar" org.swim2d.bench.EngineScaling tadpole highIters "${ENGINE_ROUNDS:-5}" >>"$out/engine.txt" 2>"$out/engine.log"
   java -cp "$jar" org.swim2d.bench.EngineScaling humanFlySwim - "${ENGINE_ROUNDS:-5}" 30 >>"$out/engine.txt" 2>>"$out/engine.log"
   awk -F'\t' '$1=="SCALING" {printf "one restart of %s %s (%d evaluations): %.0f evaluations/s on 1 thread, %.0f on 2: %.2fx (goal >= 1.8); a checkpoint after every generation: %.3f %% of the run on the search thread (goal < 1 %%; wall time with and without a run folder: %+.2f %%, median of rounds)\n", $2, $3, $4, $5, $6, $7, 100 * $9, 100 * $8}' "$out/engine.txt"
-  echo "engine 2/3: tadpole highIters --seed 1, whole command, warm-up thread on and off, 5 alternating rounds ..." >&2
+  echo "engine 2/3: tadpole highIters --seed 1 whole and --iterations 1, plain and with a class-data archive, 5 alternating rounds ..." >&2
+  # The class-data archive (JDK CDS) of a short run's classes, made once; -XX:SharedArchiveFile maps it at start.
+  # A JVM option, so users pass it through JAVA_OPTS (docs/performance.md, "The search loop").
+  cds="$out/swim-optimize.jsa"
+  rm -rf "$out/cds-train"
+  java -XX:ArchiveClassesAtExit="$cds" -jar "$opt" tadpole highIters --iterations 1 --seed 1 --quiet \
+    --out "$out/cds-train" >"$out/cds-train.log" 2>&1
   for round in 1 2 3 4 5; do
-    for w in true false; do
+    for w in plain cds; do
+      flags=(); [ "$w" = cds ] && flags=(-XX:SharedArchiveFile="$cds")
       rm -rf "$out/th-$w"
-      read -r wall cpu < <(timed "$out/th-$w.log" java -Dswim2d.warmUp=$w -jar "$opt" tadpole highIters --seed 1 --quiet --out "$out/th-$w")
+      read -r wall cpu < <(timed "$out/th-$w.log" java "${flags[@]}" -jar "$opt" tadpole highIters --seed 1 --quiet --out "$out/th-$w")
       echo "$wall $cpu" >>"$out/th-$w.txt"
       rm -rf "$out/one-$w"
-      read -r wall cpu < <(timed "$out/one-$w.log" java -Dswim2d.warmUp=$w -jar "$opt" tadpole highIters --iterations 1 --seed 1 --quiet --out "$out/one-$w")
+      read -r wall cpu < <(timed "$out/one-$w.log" java "${flags[@]}" -jar "$opt" tadpole highIters --iterations 1 --seed 1 --quiet --out "$out/one-$w")
       echo "$wall $cpu" >>"$out/one-$w.txt"
     done
     read -r wall cpu < <(timed "$out/version.log" java -jar "$opt" --version)
     echo "$wall $cpu" >>"$out/version.txt"
+    read -r wall cpu < <(timed "$out/evaluate.log" java -jar "$opt" evaluate tadpole highIters params/tadpole_highIters.csv --json)
+    echo "$wall $cpu" >>"$out/evaluate.txt"
   done
   col() { awk -v c="$2" '{print $c}' "$out/$1.txt" | median; }
-  awk -v on="$(col th-true 1)" -v off="$(col th-false 1)" -v cpu="$(col th-true 2)" -v o="$ORIGINAL_TADPOLE_HIGHITERS_S" 'BEGIN {
-    printf "tadpole highIters --seed 1 end to end: %.2f s wall (%.2f s CPU; warm-up off: %.2f s); the original'"'"'s %.2f s was measured on another machine: %.2fx as is\n", on, cpu, off, o, on / o }'
+  awk -v on="$(col th-plain 1)" -v cds="$(col th-cds 1)" -v cpu="$(col th-plain 2)" -v o="$ORIGINAL_TADPOLE_HIGHITERS_S" 'BEGIN {
+    printf "tadpole highIters --seed 1 end to end: %.2f s wall (%.2f s CPU; with the class-data archive: %.2f s); the original'"'"'s %.2f s was measured on another machine: %.2fx as is\n", on, cpu, cds, o, on / o }'
   if [ -n "${BASELINE:-}" ]; then
     # Side by side with an earlier swim2d (BASELINE=80c3857: the commit the original was measured against, 3.65 s
     # to its 4.53 s), built from git in a scratch work tree, alternating fresh JVMs on this machine.
@@ -112,8 +121,8 @@ engine() {
       printf "side by side, medians of 7 alternating runs: this build %.2f s, swim2d %s %.2f s: %.2fx; that build took 3.65 s against the original'"'"'s %.2f s (measured side by side), so this build is %.2fx the original (goal <= 0.6x)\n", n, rev, b, n / b, o, n / b * 3.65 / o }'
   fi
   echo "engine 3/3: the fixed cost of a short run (medians of the same 5 rounds) ..." >&2
-  awk -v v="$(col version 1)" -v on="$(col one-true 1)" -v off="$(col one-false 1)" -v con="$(col one-true 2)" -v coff="$(col one-false 2)" 'BEGIN {
-    printf "fixed cost: java -jar swim-optimize.jar --version %.2f s; tadpole highIters --iterations 1 (14 evaluations and the run folder) %.2f s wall, %.2f s CPU with the warm-up, %.2f s wall, %.2f s CPU without\n", v, on, con, off, coff }'
+  awk -v v="$(col version 1)" -v e="$(col evaluate 1)" -v p="$(col one-plain 1)" -v pc="$(col one-plain 2)" -v c="$(col one-cds 1)" -v cc="$(col one-cds 2)" 'BEGIN {
+    printf "fixed cost: java -jar swim-optimize.jar --version %.2f s; evaluate (one episode) %.2f s; tadpole highIters --iterations 1 (14 evaluations and the run folder) %.2f s wall, %.2f s CPU; with the class-data archive %.2f s wall, %.2f s CPU\n", v, e, p, pc, c, cc }'
 }
 
 if [ "$engine_only" = 1 ]; then

@@ -242,9 +242,6 @@ public final class SwimOptimize implements Callable<Integer> {
 
   /** Runs the command line and exits with its status. */
   public static void main(String[] args) {
-    if (WarmUp.optimizes(args)) {
-      WarmUp.start();
-    }
     int status = execute(System.out, System.err, args);
     System.out.flush();
     System.err.flush();
