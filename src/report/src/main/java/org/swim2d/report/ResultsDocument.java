@@ -125,6 +125,12 @@ public final class ResultsDocument {
       b.append("| original (").append(e.source()).append(") | ").append(e.cost()).append(" | ").append(e.meanSpeed())
           .append(" | ").append(e.displacement()).append(" | ").append(e.energy()).append(" | ")
           .append(e.finalAngle()).append(" |\n");
+      if (g.character().equals("paddle") && g.experiment().matches("speed[123]")) {
+        // The original's own runs over fixed seeds 1..30 (original.md, section 14): the bar of the claims.
+        Summary seeds = Summary.of(facts.paddleSeeds(g.experiment().charAt(5) - '0'));
+        b.append("| original (seeds 1..").append(seeds.count()).append("; best cost only) | ").append(seeds.text())
+            .append(" | | | | |\n");
+      }
     }
     b.append("| swim2d, seeds ").append(ConvergenceChart.seedList(g)).append(": median (range) | ")
         .append(g.summary(Evaluation::cost).text()).append(" | ").append(g.summary(Evaluation::meanSpeed).text())
