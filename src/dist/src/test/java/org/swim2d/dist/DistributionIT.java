@@ -3,6 +3,8 @@ package org.swim2d.dist;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeFalse;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
@@ -193,6 +195,77 @@ class DistributionIT {
         gif.length + " bytes");
   }
 
+  @Test
+  void onJava19AndNewerTheLauncherKeepsAClassDataArchiveThatChangesNoResult() throws Exception {
+    assumeFalse(WINDOWS, "the .cmd launchers do not set up class-data sharing");
+    String params = unpacked.resolve("params/tadpole.csv").toString();
+    String[] evaluate = {"evaluate", "tadpole", params, "--seconds", "3", "--json"};
+    Path cache = Files.createDirectories(tmp.resolve("cds-cache"));
+    Path archives = cache.resolve("swim2d");
+
+    // The test's own Java (17 in CI) runs without an archive.
+    Run plain = launch(work("cds-17"), Map.of("XDG_CACHE_HOME", cache.toString()), launcher("swim-optimize"),
+        evaluate);
+    assertEquals(0, plain.status(), plain.toString());
+    assertEquals(Runtime.version().feature() >= 19, Files.isDirectory(archives), "an archive only on Java 19+");
+
+    Path newer = javaHome(19);
+    assumeTrue(newer != null, "no JDK 19 or newer under /usr/lib/jvm or in SWIM2D_TEST_JAVA19");
+    Map<String, String> env = Map.of("XDG_CACHE_HOME", cache.toString(), "JAVA_HOME", newer.toString());
+    Run first = launch(work("cds-new"), env, launcher("swim-optimize"), evaluate);
+    assertEquals(0, first.status(), first.toString());
+    List<Path> made;
+    try (Stream<Path> s = Files.list(archives)) {
+      made = s.toList();
+    }
+    assertEquals(1, made.size(), made.toString());
+    assertTrue(made.get(0).getFileName().toString().matches("swim-optimize-\\d+\\.jsa"), made.toString());
+    Run second = launch(work("cds-new"), env, launcher("swim-optimize"), evaluate);
+    assertEquals(0, second.status(), second.toString());
+    assertFalse((first.out() + first.err() + second.out() + second.err()).contains("[cds"), second.toString());
+    // The archive is of classes, not of numbers: both runs give the plain run's bits.
+    for (Run r : List.of(first, second)) {
+      JsonNode a = JSON.readTree(plain.out());
+      JsonNode b = JSON.readTree(r.out());
+      for (String k : List.of("cost", "mean_speed", "final_x", "final_y", "final_angle", "energy")) {
+        assertEquals(a.get(k).asDouble(), b.get(k).asDouble(), 0.0, k);
+      }
+    }
+
+    Path offCache = Files.createDirectories(tmp.resolve("cds-off"));
+    Run off = launch(work("cds-off"), Map.of("XDG_CACHE_HOME", offCache.toString(), "JAVA_HOME", newer.toString(),
+        "SWIM2D_CDS", "off"), launcher("swim-optimize"), evaluate);
+    assertEquals(0, off.status(), off.toString());
+    assertFalse(Files.exists(offCache.resolve("swim2d")), "SWIM2D_CDS=off makes no archive");
+  }
+
+  /** A JDK of at least {@code feature}: SWIM2D_TEST_JAVA19, else the newest under /usr/lib/jvm; null if none. */
+  private static Path javaHome(int feature) throws IOException {
+    List<Path> candidates = new ArrayList<>();
+    String given = System.getenv("SWIM2D_TEST_JAVA19");
+    if (given != null && !given.isBlank()) {
+      candidates.add(Paths.get(given));
+    }
+    Path jvms = Paths.get("/usr/lib/jvm");
+    if (Files.isDirectory(jvms)) {
+      try (Stream<Path> s = Files.list(jvms)) {
+        s.sorted(java.util.Comparator.reverseOrder()).forEach(candidates::add);
+      }
+    }
+    for (Path home : candidates) {
+      Path release = home.resolve("release");
+      if (!Files.isRegularFile(release) || !Files.isExecutable(home.resolve("bin/java"))) {
+        continue;
+      }
+      java.util.regex.Matcher m = java.util.regex.Pattern.compile("(?m)^JAVA_VERSION=\"(\\d+)")
+          .matcher(Files.readString(release));
+      if (m.find() && Integer.parseInt(m.group(1)) >= feature) {
+        return home;
+      }
+    }
+    return null;
+  }
+
   /** A fresh folder outside the checkout and the distribution, to run a command in. */
   private static Path work(String name) throws IOException {
     return Files.createDirectories(tmp.resolve("work-" + name));
@@ -212,12 +285,21 @@ class DistributionIT {
   }
 
   private static Run launch(Path dir, List<String> command, String... args) throws Exception {
+    return launch(dir, Map.of(), command, args);
+  }
+
+  /** As above, with the test JVM as JAVA_HOME, a cache folder of the test's own and {@code env} on top. */
+  private static Run launch(Path dir, Map<String, String> env, List<String> command, String... args)
+      throws Exception {
     List<String> cmd = new ArrayList<>(command);
     cmd.addAll(List.of(args));
     ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile());
     pb.environment().remove("SWIM2D_HOME");
+    pb.environment().remove("SWIM2D_CDS");
     pb.environment().put("JAVA_HOME", System.getProperty("java.home"));
     pb.environment().put("JAVA_OPTS", "-Djava.awt.headless=true");
+    pb.environment().put("XDG_CACHE_HOME", Files.createDirectories(tmp.resolve("cache")).toString());
+    pb.environment().putAll(env);
     Path out = Files.createTempFile(tmp, "out", ".txt");
     Path err = Files.createTempFile(tmp, "err", ".txt");
     pb.redirectOutput(out.toFile()).redirectError(err.toFile());
