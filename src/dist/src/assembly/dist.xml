@@ -37,6 +37,12 @@
       <lineEnding>dos</lineEnding>
     </fileSet>
     <fileSet>
+      <directory>src/lib</directory>
+      <outputDirectory>lib</outputDirectory>
+      <includes><include>launch.sh</include></includes>
+      <lineEnding>unix</lineEnding>
+    </fileSet>
+    <fileSet>
       <directory>${swim2d.root}/characters</directory>
       <outputDirectory>characters</outputDirectory>
     </fileSet>

@@ -224,8 +224,8 @@ class DistributionIT {
     assertEquals(0, second.status(), second.toString());
     assertFalse((first.out() + first.err() + second.out() + second.err()).contains("[cds"), second.toString());
     // The archive is of classes, not of numbers: both runs give the plain run's bits.
+    JsonNode a = JSON.readTree(plain.out());
     for (Run r : List.of(first, second)) {
-      JsonNode a = JSON.readTree(plain.out());
       JsonNode b = JSON.readTree(r.out());
       for (String k : List.of("cost", "mean_speed", "final_x", "final_y", "final_angle", "energy")) {
         assertEquals(a.get(k).asDouble(), b.get(k).asDouble(), 0.0, k);

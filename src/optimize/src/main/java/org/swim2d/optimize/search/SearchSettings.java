@@ -71,6 +71,9 @@ public record SearchSettings(
      */
     COMMONS;
 
+    /** What a run uses when nothing names an engine. */
+    public static final Strategy DEFAULT = HANSEN;
+
     /** The command line's name: {@code hansen} (or {@code original}) and {@code commons}. */
     public static Strategy parse(String name) {
       return switch (name.strip().toLowerCase(java.util.Locale.ROOT)) {
@@ -106,7 +109,7 @@ public record SearchSettings(
   public static SearchSettings original(int iterations, double stopCost) {
     return new SearchSettings(
         iterations, 0, 0.2, 0.05, List.of(), 0L, 1, false, defaultThreads(), stopCost, Covariance.DIAGONAL,
-        Strategy.HANSEN);
+        Strategy.DEFAULT);
   }
 
   /** All available processors. */

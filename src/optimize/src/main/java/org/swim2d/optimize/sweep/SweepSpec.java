@@ -17,6 +17,7 @@ import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import java.util.regex.Matcher;
@@ -369,7 +370,7 @@ public record SweepSpec(Path file, String name, String description, JsonNode jso
         String v = values.get(k);
         if (v == null) {
           v = switch (k) {
-            case STRATEGY -> "hansen"; // the default engine (SearchSettings.Strategy.HANSEN)
+            case STRATEGY -> SearchSettings.Strategy.DEFAULT.name().toLowerCase(Locale.ROOT);
             case ITERATIONS -> Integer.toString(experiment.iterations());
             case POPULATION -> Integer.toString(experiment.population() == 0
                 ? SearchSettings.defaultPopulation(character.layout().size()) : experiment.population());
