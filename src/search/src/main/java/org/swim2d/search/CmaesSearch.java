@@ -259,7 +259,8 @@ public final class CmaesSearch {
   private boolean endsSearch(List<RestartResult> results, long total, Evaluation best) {
     RestartResult last = results.get(results.size() - 1);
     return last.stop().endsSearch() || (enough != Enough.NEVER
-        && enough.test(new SearchProgress(last.restart(), last.generations(), total, last.best(), best, false, true)));
+        && enough.test(new SearchProgress(last.restart(), last.generations(), total, last.best(), best, false, true,
+            last.diverged())));
   }
 
   /** Waits for every task, even after a failure (so restarts never outlive run()); rethrows the first failure. */

@@ -33,6 +33,9 @@ import org.apache.commons.math3.linear.RealMatrix;
  * @implNote Not thread-safe: one instance per restart, driven by one thread.
  */
 public final class HansenCma implements Engine {
+  /** How the words of a TolUpX stop begin (Hansen's wording; run folders record the words). */
+  public static final String TOL_UP_X_WORDS = "TolUpX:";
+
   private final CmaParameters p;
   private final CmaOptions options;
   private final int n;
@@ -467,7 +470,7 @@ public final class HansenCma implements Engine {
     }
     if (sigma * maxSqrtDiagC > options.tolUpXFactor() * startSigma) {
       m.add(new StopCondition(StopCriterion.TOL_UP_X, options.tolUpXFactor(),
-          "TolUpX: standard deviation increased by more than stopTolUpXFactor=" + options.tolUpXFactor()
+          TOL_UP_X_WORDS + " standard deviation increased by more than stopTolUpXFactor=" + options.tolUpXFactor()
               + ", larger initial standard deviation recommended" + where));
     }
     for (int axis = 0; axis < n; ++axis) {

@@ -62,6 +62,11 @@ public record RestartResult(
     return bestX.stream().mapToDouble(Double::doubleValue).toArray();
   }
 
+  /** Whether a standard deviation grown past TolUpX ended it: it ended without settling. */
+  public boolean diverged() {
+    return stopConditions.stream().anyMatch(w -> w.startsWith(HansenCma.TOL_UP_X_WORDS));
+  }
+
   /** Whether this restart ran to its end (it is kept on resume). */
   public boolean completed() {
     return stop != StopReason.INTERRUPTED;

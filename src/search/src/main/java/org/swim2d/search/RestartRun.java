@@ -126,7 +126,7 @@ final class RestartRun {
     Evaluation best = t.best.evaluation();
     Evaluation searchBest = earlierBest != null && earlierBest.beats(best) ? earlierBest : best;
     if (search.enough().test(new SearchProgress(plan.restart(), t.generations, total, best, searchBest,
-        stagnated, false))) {
+        stagnated, false, false))) {
       return Optional.of(new StopCondition(StopCriterion.ENOUGH, Double.NaN,
           "Enough: the search's predicate holds" + where));
     }

@@ -16,9 +16,12 @@ import java.util.Objects;
  *     at a restart's end)
  * @param ended whether the restart has just ended by its own tests (its engine's, the generation cap, stagnation):
  *     the predicate is asked once more then, and if it holds, no other restart starts
+ * @param diverged whether the restart has just ended because a standard deviation grew beyond its start's TolUpX
+ *     times ({@link StopCriterion#TOL_UP_X}): it ended without settling, e.g. on a plateau of equal values where
+ *     CMA-ES widens its step (false while it runs)
  */
 public record SearchProgress(int restart, long generation, long evaluations, Evaluation restartBest,
-    Evaluation searchBest, boolean stagnated, boolean ended) {
+    Evaluation searchBest, boolean stagnated, boolean ended, boolean diverged) {
   public SearchProgress {
     Objects.requireNonNull(restartBest, "restartBest");
     Objects.requireNonNull(searchBest, "searchBest");

@@ -241,6 +241,29 @@ class RestartLayerTest {
   }
 
   @Test
+  void aFeasibleRestartThatDivergedOnAPlateauIsNotSettledAndTheNextOneStarts() {
+    // A plateau (every candidate the same value, all feasible): Hansen's flat-fitness rule widens sigma each
+    // generation until TolUpX (1000 sigma_0) ends the restart. That is no settled objective, so the default end
+    // of a constrained search lets restart after restart run, to its budget of 600 evaluations.
+    Problem plateau = x -> Evaluation.of(1.0, -1.0);
+    SearchSettings s = SearchSettings.builder().iterations(1000).sigma(0.3).seed(3).threads(1).bipop(true)
+        .restarts(100).maxEvaluations(600).build();
+    SearchResult r = new CmaesSearch(s, 3).withTransform(AugmentedLagrangian.factory(1))
+        .until(Enough.FEASIBLE_AND_SETTLED).run(plateau);
+    RestartResult first = r.restarts().get(0);
+    assertTrue(first.best().feasible());
+    assertTrue(first.diverged(), first.stopConditions().toString());
+    assertTrue(r.restarts().size() > 1, "a restart after the one that diverged: " + r.restarts().size());
+    assertTrue(r.evaluations() >= 600, "ran to the budget: " + r.evaluations());
+    // A feasible restart that converged (the sphere, TolFun) ends the search: no second restart.
+    Problem bowl = x -> Evaluation.of(Functions.sphere(0.5).cost(x), -1.0);
+    SearchResult b = new CmaesSearch(s, 3).withTransform(AugmentedLagrangian.factory(1))
+        .until(Enough.FEASIBLE_AND_SETTLED).run(bowl);
+    assertFalse(b.restarts().get(0).diverged(), b.restarts().get(0).stopConditions().toString());
+    assertEquals(1, b.restarts().size(), b.restarts().get(0).stopConditions().toString());
+  }
+
+  @Test
   void theNewSettingsAreCheckedAndRecorded() {
     SearchSettings.Builder b = SearchSettings.builder();
     assertEquals("IPOP and BIPOP are two restart strategies: choose one",

@@ -3,10 +3,12 @@ package org.swim2d.control.measure;
 import org.swim2d.control.Episode;
 import org.swim2d.control.Swimmer;
 import org.swim2d.control.spec.PathSpec;
+import org.swim2d.control.steer.PathFollower;
 
 /**
  * A course's waypoints as the path follower reaches them ({@link org.swim2d.control.steer.PathFollower}'s rule:
- * the root centre within the waypoint's radius, in order; the start, (0, 0) of the start frame, counts at t = 0),
+ * the root centre within the waypoint's radius, in order, at the time interpolated within the step,
+ * {@link PathFollower#entered}; the start, (0, 0) of the start frame, counts at t = 0),
  * with each waypoint's closest approach before its time limit while it was the one steered to. What the
  * {@code waypoint} requirements and the {@code finish} objective read. Allocates nothing per step.
  */
@@ -20,6 +22,9 @@ final class CourseProgress {
   private final double[] closest;
   private int next;
   private double time;
+  /** The distance from waypoint {@code next} after the step before (NaN before one) and that step's time. */
+  private double lastDistance = Double.NaN;
+  private double lastTime;
 
   CourseProgress(MeasureContext c) {
     PathSpec path = c.path();
@@ -58,9 +63,12 @@ final class CourseProgress {
         closest[next] = Math.min(closest[next], d);
       }
       if (d > radius[next]) {
+        lastDistance = d;
+        lastTime = t;
         break;
       }
-      reachedAt[next] = t;
+      reachedAt[next] = PathFollower.entered(lastTime, lastDistance, t, d, radius[next]);
+      lastDistance = Double.NaN;
       next++;
     }
   }

@@ -52,6 +52,9 @@ public final class PathFollower implements StepObserver {
   private double depth;
   private double pitch;
   private double holdHeading;
+  /** The root's distance from the waypoint steered to after the last step (NaN before one), and that step's time. */
+  private double lastDistance = Double.NaN;
+  private double lastTime;
 
   /** A follower of {@code path} that sets {@code swimmer}'s set-point at once (for the first step). */
   public PathFollower(Swimmer swimmer, PathSpec path, SteeringGains gains) {
@@ -104,6 +107,7 @@ public final class PathFollower implements StepObserver {
     legDepth = depth;
     next = 0;
     reachedAt[0] = Double.NaN;
+    lastDistance = Double.NaN;
     closest[0] = Double.POSITIVE_INFINITY;
     maxCross[0] = 0;
     sumSquares[0] = 0;
@@ -123,9 +127,12 @@ public final class PathFollower implements StepObserver {
       double d = Math.hypot(x - wx[next], depth - wd[next]);
       closest[next] = Math.min(closest[next], d);
       if (d > radius[next]) {
+        lastDistance = d;
+        lastTime = t;
         break;
       }
-      reachedAt[next] = t;
+      reachedAt[next] = entered(lastTime, lastDistance, t, d, radius[next]);
+      lastDistance = Double.NaN;
       holdHeading = wx[next] >= legX ? 0 : Math.PI;
       legX = wx[next];
       legDepth = wd[next];
@@ -150,6 +157,20 @@ public final class PathFollower implements StepObserver {
     double setPitch = Angles.wrap(pitch + Math.max(-lead, Math.min(lead, turn)));
     double setDepth = depth + StrictMath.cos(pitch) * (pathDepth - depth);
     swimmer.steer(setPitch, setDepth);
+  }
+
+  /**
+   * When the root entered a waypoint's circle of radius r: between the step before (distance d_0 > r at t_0) and
+   * this one (d <= r at t), linearly, t - (t - t_0) (r - d) / (d_0 - d); t itself when there was no step before
+   * outside the circle (d_0 NaN or <= r: the waypoint was inside its circle the moment it became the one steered
+   * to). Reach times so vary continuously with the stroke, not in whole steps: a finish objective of whole steps
+   * is a plateau on which CMA-ES cannot rank its candidates. The course measures use the same rule.
+   */
+  public static double entered(double t0, double d0, double t, double d, double r) {
+    if (!(d0 > r)) {
+      return t;
+    }
+    return t - (t - t0) * (r - d) / (d0 - d);
   }
 
   /**

@@ -37,6 +37,16 @@ class PathFollowerTest {
        "experiments": [{"name": "default", "seconds": 4, "goalDisplacement": 1, "weights": {"displacement": 1}}]}
       """;
 
+  @Test
+  void aWaypointIsReachedWhenTheRootCrossedItsCircleWithinTheStep() {
+    // 0.7 m from the waypoint at 1.0 s, 0.4 m at 1.1 s: the radius 0.5 m was crossed two thirds of the way from
+    // 0.7 to 0.4, at 1.1 - 0.1 (0.5 - 0.4) / (0.7 - 0.4) = 1.0666... s.
+    assertEquals(1.0 + 0.2 / 3, PathFollower.entered(1.0, 0.7, 1.1, 0.4, 0.5), 1e-12);
+    assertEquals(1.1, PathFollower.entered(1.0, 0.5, 1.1, 0.4, 0.5), 0, "on the circle at the step before");
+    assertEquals(1.1, PathFollower.entered(0, Double.NaN, 1.1, 0.4, 0.5), 0, "inside from the start");
+    assertEquals(1.1, PathFollower.entered(1.0, 0.9, 1.1, 0.5, 0.5), 1e-12, "entered just as the step ended");
+  }
+
   private Episode episode() throws IOException {
     Path f = dir.resolve("chain.json");
     Files.writeString(f, CHAIN);

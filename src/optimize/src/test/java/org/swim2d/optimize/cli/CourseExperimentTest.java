@@ -39,11 +39,15 @@ class CourseExperimentTest {
     Cli.Run r = Cli.run("evaluate", resource("minnowCourse.json"), resource("minnow_course.csv"), "--json");
     assertEquals(0, r.status(), r.toString());
     JsonNode j = JSON.readTree(r.out());
-    // The follower's reach times of the shipped course's first two waypoints (FollowCommandTest): 613 and 967
-    // steps of 1/60 s; the course ends at the second, so the episode is 967 steps.
-    double t1 = 613 / 60.0;
-    double t2 = 967 / 60.0;
+    // The follower's reach times of the shipped course's first two waypoints (FollowCommandTest): within steps
+    // 613 and 967 of 1/60 s; the course ends at the second, so the episode is 967 steps.
     assertEquals(967, j.get("steps").asLong(), r.out());
+    JsonNode followed = JSON.readTree(Cli.run("follow", resource("minnowCourse.json"), resource("minnow_course.csv"),
+        "--json").out()).get("waypoints");
+    double t1 = followed.get(0).get("reached_at").asDouble();
+    double t2 = followed.get(1).get("reached_at").asDouble();
+    FollowCommandTest.assertWithinStep(613, t1);
+    FollowCommandTest.assertWithinStep(967, t2);
     assertTrue(j.get("success").asBoolean(), r.out());
     JsonNode req = j.get("requirements");
     assertEquals(List.of("waypoint1", "waypoint2"), List.copyOf(toList(req.fieldNames())), r.out());
@@ -91,7 +95,7 @@ class CourseExperimentTest {
     int[] steps = {s1, s2, s3};
     for (int k = 0; k < 3; k++) {
       JsonNode w = j.get("waypoints").get(k);
-      assertEquals(steps[k] / 60.0, w.get("reached_at").asDouble(), 1e-9, r.out());
+      FollowCommandTest.assertWithinStep(steps[k], w.get("reached_at").asDouble());
       assertTrue(w.get("closest").asDouble() <= 0.5, r.out());
     }
     Cli.Run e = Cli.run("evaluate", id, Cli.params(id + ".csv"), "--json");

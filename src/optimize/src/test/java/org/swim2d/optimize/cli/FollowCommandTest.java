@@ -47,10 +47,12 @@ class FollowCommandTest {
     assertEquals(3, j.get("reached").asInt(), r.out());
     assertTrue(j.get("all_in_time").asBoolean());
     JsonNode w = j.get("waypoints");
-    // Reached at whole steps of 1/60 s: the dive at 613 steps, the climb at 967, back past the start at 1935.
-    assertEquals(613 / 60.0, w.get(0).get("reached_at").asDouble(), 1e-9);
-    assertEquals(967 / 60.0, w.get(1).get("reached_at").asDouble(), 1e-9);
-    assertEquals(1935 / 60.0, w.get(2).get("reached_at").asDouble(), 1e-9);
+    // Reached within the steps of 1/60 s that entered each circle (the time interpolated inside the step): the
+    // dive in step 613, the climb in step 967, back past the start in step 1935.
+    assertWithinStep(613, w.get(0).get("reached_at").asDouble());
+    assertWithinStep(967, w.get(1).get("reached_at").asDouble());
+    assertWithinStep(1935, w.get(2).get("reached_at").asDouble());
+    assertEquals(j.get("finished_at").asDouble(), w.get(2).get("reached_at").asDouble(), 0);
     assertEquals(1935, j.get("steps").asLong(), "the episode ends at the last waypoint");
     for (JsonNode p : w) {
       assertTrue(p.get("closest").asDouble() <= 0.5, "within the 0.5 m radius: " + p);
@@ -82,8 +84,8 @@ class FollowCommandTest {
   void theTableSaysWhenEachWaypointWasReached() {
     Cli.Run r = Cli.run(follow());
     assertEquals(0, r.status(), r.toString());
-    assertTrue(r.out().contains("3 of 3 waypoints reached by 32.25 s"), r.out());
-    assertTrue(r.out().contains("10.2167 s"), r.out());
+    assertTrue(r.out().contains("3 of 3 waypoints reached by 32.24"), r.out());
+    assertTrue(r.out().contains("10.2163 s"), r.out());
   }
 
   @Test
@@ -149,5 +151,10 @@ class FollowCommandTest {
         assertEquals(before, after.count(), "nothing written");
       }
     }
+  }
+
+  /** {@code t} lies in step {@code step} of 1/60 s: after the step before it ended, at most when it ended. */
+  static void assertWithinStep(int step, double t) {
+    assertTrue(t > (step - 1) / 60.0 && t <= step / 60.0, t + " s is not in step " + step);
   }
 }
