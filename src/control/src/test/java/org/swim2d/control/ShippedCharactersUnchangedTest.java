@@ -77,7 +77,7 @@ class ShippedCharactersUnchangedTest {
    * The value written out field by field, in a form that does not depend on the machine: records by component,
    * maps in key order, paths by file name, the spec's variant function left out. The spec's gait is left out when
    * it is null (none of the paper's characters has one), so adding it left their digests as they were; so are a
-   * character's steering section and an experiment's path (a course's), and an
+   * character's steering section, an experiment's path (a course's) and start file, and an
    * experiment's {@code maxEvaluations} when it is 0 (only an experiment of requirements has a budget).
    */
   static String canonical(Object o) {
@@ -106,7 +106,7 @@ class ShippedCharactersUnchangedTest {
         }
         try {
           Object value = c.getAccessor().invoke(r);
-          if (value == null && Set.of("gait", "steering", "path").contains(c.getName())
+          if (value == null && Set.of("gait", "steering", "path", "start").contains(c.getName())
               || c.getName().equals("maxEvaluations") && Long.valueOf(0).equals(value)) {
             continue;
           }

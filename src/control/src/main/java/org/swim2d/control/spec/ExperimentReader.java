@@ -28,7 +28,7 @@ final class ExperimentReader {
           "orientationThreshold", "iterations", "stopCost", "printEvery", "population", "sigma",
           "initialValue", "depthThreshold", "settle", "fluidVariants", "requirements", "objective", "fluid",
           "setPoint", "legacy", "path", "within", "search");
-  private static final Set<String> SEARCH = Set.of("maxEvaluations");
+  private static final Set<String> SEARCH = Set.of("maxEvaluations", "start");
   private static final Set<String> WEIGHTS = Set.copyOf(Terms.weightNames());
   private static final Set<String> FLUID_VARIANT = Set.of("density", "drag", "weights");
   private static final Set<String> FLUID = Set.of("density", "drag", "dragExponent", "buoyancy", "flow", "lift");
@@ -99,10 +99,12 @@ final class ExperimentReader {
           + "or at its budget; it has no stop cost");
     }
     long maxEvaluations = 0;
+    Path start = null;
     if (e.has("search")) {
       JsonNodes search = e.get("search");
       search.requireObject(SEARCH);
       maxEvaluations = search.integer("maxEvaluations", 0, 1);
+      start = search.has("start") ? start(search.get("start"), file) : null;
     }
     // An experiment of requirements starts at the slots' centres with sigma 0.3 and runs until its budget.
     int iterations = e.integer("iterations", goals ? ExperimentSpec.GOALS_ITERATIONS : 100, 1);
@@ -132,7 +134,18 @@ final class ExperimentReader {
         e.has("sigma") ? e.positive("sigma") : goals ? ExperimentSpec.GOALS_SIGMA : 0.2,
         e.number("initialValue", goals ? 0 : 0.05), e.nonNegative("depthThreshold", 0), e.nonNegative("settle", 0),
         variants, requirements, objective, e.has("fluid") ? fluid(e.get("fluid")) : FluidSpec.NONE,
-        e.has("setPoint") ? setPoint(e.get("setPoint")) : SetPoint.SURFACE, path, maxEvaluations);
+        e.has("setPoint") ? setPoint(e.get("setPoint")) : SetPoint.SURFACE, path, maxEvaluations, start);
+  }
+
+  /**
+   * The parameter file {@code p} names, relative to {@code file}; read against the layout when a search starts
+   * (it may be the result of another experiment of the same file, so it need not exist yet).
+   */
+  private static Path start(JsonNodes p, Path file) {
+    if (!p.node().isTextual() || p.node().asText().isBlank()) {
+      throw p.error("must be a parameter file's name relative to this file (\"../params/eel.csv\")");
+    }
+    return file.resolveSibling(p.node().asText()).normalize();
   }
 
   /** The path file {@code p} names, relative to {@code file}. */

@@ -44,6 +44,9 @@ import org.swim2d.physics.FluidParams;
  * @param maxEvaluations the search's budget of evaluations for an experiment of requirements
  *     ({@code "search": {"maxEvaluations": N}}), 0 for the default ({@link #DEFAULT_MAX_EVALUATIONS}); 0 for an
  *     experiment of eq.-9 weights (no budget)
+ * @param start a parameter file whose values start the search, slot by slot by name ({@code "search": {"start":
+ *     "../params/x.csv"}}; slots it lacks start at {@code initialValue}), e.g. a course from the creature's
+ *     straight stroke; null: every slot at {@code initialValue}
  */
 public record ExperimentSpec(
     String name,
@@ -67,7 +70,8 @@ public record ExperimentSpec(
     FluidSpec fluid,
     SetPoint setPoint,
     PathSpec path,
-    long maxEvaluations) {
+    long maxEvaluations,
+    java.nio.file.Path start) {
   public static final String DEFAULT = "default";
   /**
    * The default budget of evaluations of an experiment of requirements: about four times the longest restart the
@@ -101,6 +105,9 @@ public record ExperimentSpec(
               + "episode's " + seconds + " s, was " + w.within());
         }
       }
+    }
+    if (start != null && objective == null) {
+      throw new IllegalArgumentException(name + ": a start file is for an experiment of requirements");
     }
     if (maxEvaluations < 0 || (maxEvaluations > 0 && objective == null)) {
       throw new IllegalArgumentException(name + ": a budget of evaluations is >= 1 and only for requirements, was "
@@ -206,14 +213,14 @@ public record ExperimentSpec(
   public ExperimentSpec withWeights(Weights w) {
     return new ExperimentSpec(name, description, seconds, goalSpeed, goalDisplacement, w, orientationThreshold,
         iterations, stopCost, printEvery, population, sigma, initialValue, depthThreshold, settleSeconds,
-        fluidVariants, requirements, objective, fluid, setPoint, path, maxEvaluations);
+        fluidVariants, requirements, objective, fluid, setPoint, path, maxEvaluations, start);
   }
 
   /** The same experiment scored in one fluid only (what each variant of a robust experiment runs). */
   public ExperimentSpec withoutFluidVariants() {
     return new ExperimentSpec(name, description, seconds, goalSpeed, goalDisplacement, weights,
         orientationThreshold, iterations, stopCost, printEvery, population, sigma, initialValue, depthThreshold,
-        settleSeconds, List.of(), requirements, objective, fluid, setPoint, path, maxEvaluations);
+        settleSeconds, List.of(), requirements, objective, fluid, setPoint, path, maxEvaluations, start);
   }
 
   public boolean isDefault() {

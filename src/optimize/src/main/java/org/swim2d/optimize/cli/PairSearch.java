@@ -4,6 +4,7 @@ import org.swim2d.control.InputException;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.setting.Setting;
 import org.swim2d.optimize.setting.SettingValues;
 import org.swim2d.search.CmaesSearch;
@@ -26,6 +27,15 @@ public final class PairSearch {
     SearchSettings s;
     try {
       SearchSettings.Builder b = given.search(SettingValues.experimentSettings(experiment));
+      if (experiment.start() != null && !given.given(Setting.START)) {
+        // The experiment's start file, slot by slot (--start X puts every slot at X instead).
+        if (!java.nio.file.Files.isRegularFile(experiment.start())) {
+          throw new InputException(character.source().getFileName() + ": experiment " + experiment.name()
+              + ", search.start: parameter file " + experiment.start() + " does not exist (optimize the stroke it "
+              + "names first, or give --start)");
+        }
+        b.initialVector(ParameterFile.readByName(experiment.start(), character.layout(), experiment.initialValue()));
+      }
       if (maxSeconds != null) {
         double v = FluidOptions.finite("--max-seconds", maxSeconds);
         if (v <= 0) {
@@ -46,7 +56,8 @@ public final class PairSearch {
   /** The start vector of {@code s} is one the engine can move from and, for a morphology, a body that builds. */
   public static void checkStart(CharacterSpec character, ExperimentSpec experiment, SettingValues given,
       SearchSettings s) {
-    String from = given.given(Setting.START) ? "--start" : "the experiment's initialValue";
+    String from = given.given(Setting.START) ? "--start"
+        : experiment.start() != null ? experiment.start().toString() : "the experiment's initialValue";
     StartChecks.startInRange(s, from);
     StartChecks.startBodyBuilds(character, experiment, s, from);
   }

@@ -122,10 +122,61 @@ public final class ParameterFile {
   }
 
   private static ParameterSet readSwim2d(Path file, List<String> lines, ParameterLayout layout) {
-    ICSVParser parser = new RFC4180ParserBuilder().build(); // quotes like CSVWriter writes them, no escapes
     Map<String, String> metadata = new LinkedHashMap<>();
     List<Double> values = new ArrayList<>();
     List<Integer> numbers = new ArrayList<>();
+    rows(file, lines, metadata, r -> {
+      int index = values.size();
+      if (index < layout.size() && !r.name().equals(layout.name(index))) {
+        throw new InputException(file + ":" + r.line() + ": name '" + Messages.value(r.name())
+            + "' does not match the layout's '" + layout.name(index) + "' at index " + index);
+      }
+      values.add(r.value());
+      numbers.add(r.line());
+    });
+    if (values.size() != layout.size()) {
+      throw new InputException(file + ": expected " + layout.size() + " values, got " + values.size());
+    }
+    return new ParameterSet(values, metadata, numbers);
+  }
+
+  /**
+   * A start vector for {@code layout} from a swim2d parameter file of another layout, slot by slot by name: each
+   * slot of the file's that the layout has, the others at {@code fill}. A slot of the file's that the layout lacks
+   * is bad input (the file belongs to another body or gait), as is a file of the original's format (no names).
+   */
+  public static double[] readByName(Path file, ParameterLayout layout, double fill) {
+    List<String> lines = readLines(file);
+    boolean swim2d = lines.stream().map(String::strip).filter(l -> !l.isEmpty()).findFirst()
+        .map(l -> l.startsWith("#") || l.equals(HEADER)).orElse(false);
+    if (!swim2d) {
+      throw new InputException(file + ": a start file needs the slots' names (the swim2d format, '" + HEADER
+          + "'), found the original's format");
+    }
+    double[] x = new double[layout.size()];
+    java.util.Arrays.fill(x, fill);
+    rows(file, lines, new LinkedHashMap<>(), r -> {
+      int i = layout.indexOf(r.name());
+      if (i < 0) {
+        throw new InputException(file + ":" + r.line() + ": slot '" + Messages.value(r.name()) + "' is not one of "
+            + "the character's " + layout.size() + " slots");
+      }
+      x[i] = r.value();
+    });
+    return x;
+  }
+
+  /** One value line of the swim2d format. */
+  private record Row(String name, double value, int line) {}
+
+  /**
+   * The value lines of the swim2d format, each given to {@code row} as it is read (so the first fault in the file
+   * is the one reported), their indices checked; comments into {@code metadata}.
+   */
+  private static void rows(Path file, List<String> lines, Map<String, String> metadata,
+      java.util.function.Consumer<Row> row) {
+    ICSVParser parser = new RFC4180ParserBuilder().build(); // quotes like CSVWriter writes them, no escapes
+    int index = 0;
     boolean header = false;
     for (int n = 1; n <= lines.size(); n++) {
       String line = lines.get(n - 1).strip();
@@ -156,23 +207,14 @@ public final class ParameterFile {
       if (fields.length != 3) {
         throw new InputException(at + "expected 3 fields (" + HEADER + "), found " + fields.length);
       }
-      int index = values.size();
       if (!fields[0].strip().equals(Integer.toString(index))) {
         throw new InputException(at + "index '" + Messages.value(fields[0].strip()) + "' out of order, expected "
             + index);
       }
       String name = fields[1].strip();
-      if (index < layout.size() && !name.equals(layout.name(index))) {
-        throw new InputException(at + "name '" + Messages.value(name) + "' does not match the layout's '"
-            + layout.name(index) + "' at index " + index);
-      }
-      values.add(parseValue(at, fields[2]));
-      numbers.add(n);
+      row.accept(new Row(name, parseValue(at, fields[2]), n));
+      index++;
     }
-    if (values.size() != layout.size()) {
-      throw new InputException(file + ": expected " + layout.size() + " values, got " + values.size());
-    }
-    return new ParameterSet(values, metadata, numbers);
   }
 
   private static ParameterSet readOriginal(Path file, List<String> lines, ParameterLayout layout) {
