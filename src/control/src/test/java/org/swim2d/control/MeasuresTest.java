@@ -122,6 +122,24 @@ class MeasuresTest {
   }
 
   @Test
+  void aBodySpunAtAKnownRateHasThatPitchRateThroughMoreThanATurn() throws IOException {
+    CharacterSpec c = load("{\"id\": \"box\", \"root\": \"a\",\n"
+        + "\"bodies\": [{\"name\": \"a\", \"box\": [0.4, 0.2], \"density\": 1}], \"joints\": [], \"controllers\": [],\n"
+        + "\"experiments\": [{\"name\": \"default\", \"seconds\": 5, \"settle\": 1,\n"
+        + " \"requirements\": {\"pitchRate\": {\"atMost\": -1.5}, \"speed\": {\"atLeast\": 0}}}]}");
+    // nose down at 2 rad/s: 8 rad (more than a turn) over the counted window (1, 5] s; a wrapped angle would
+    // give a rate of (-8 + 2 pi) / 4 = -0.43 rad/s
+    GoalResult down = run(c, 0, 0, -2);
+    assertEquals(-2, value(down, "pitchRate"), 1e-5);
+    assertTrue(get(down, "pitchRate").holds());
+    assertEquals((-2 + 1.5) / 1.5, get(down, "pitchRate").g(), 1e-5);
+    GoalResult up = run(c, 0, 0, 0.7);
+    assertEquals(0.7, value(up, "pitchRate"), 1e-5);
+    assertFalse(get(up, "pitchRate").holds());
+    assertEquals(2.2, -get(up, "pitchRate").margin(), 1e-5);
+  }
+
+  @Test
   void slowerThanAskedDoesNotHold() throws IOException {
     GoalResult r = run(pushedBox(), 0.2, 0, 0);
     assertEquals(0.2, value(r, "speed"), 1e-5);

@@ -15,6 +15,7 @@ public final class Measures {
       Speed.QUANTITY,
       Distance.QUANTITY,
       Pitch.QUANTITY,
+      PitchRate.QUANTITY,
       Depth.QUANTITY,
       Work.QUANTITY,
       Energy.QUANTITY,

@@ -163,7 +163,7 @@ class CourseExperimentTest {
     "[5, 9]|[0, 9]|c.json: experiments[0].within[0]: must be > 0 (s), was 0.0",
     "[5, 9]|[5, 9], \"seconds\": 8|c.json: experiments[0].within[1]: waypoint 2's time limit 9.0 s is after the episode's end (seconds 8.0)",
     "\"within\": [5, 9]|\"weights\": {\"speed\": 1}|c.json: experiments[0].weights: an experiment with requirements or an objective has no eq.-9 weights; give one or the other",
-    "\"within\": [5, 9]|\"within\": [5, 9], \"objective\": {\"minimize\": \"finsh\"}|c.json: experiments[0].objective.minimize: unknown quantity 'finsh' (known: depth, distance, energy, finish, pitch, reach, speed, work)",
+    "\"within\": [5, 9]|\"within\": [5, 9], \"objective\": {\"minimize\": \"finsh\"}|c.json: experiments[0].objective.minimize: unknown quantity 'finsh' (known: depth, distance, energy, finish, pitch, pitchRate, reach, speed, work)",
     "{\"lookahead\": 1}|{\"lead\": 4}|c.json: steering.lead: must be in (0, pi] (rad), was 4.0",
     "{\"lookahead\": 1}|{\"lookahead\": {\"bounds\": [2, 1]}}|c.json: steering.lookahead.bounds: must be [lo, hi] with 0 < lo <= hi, was [2.0, 1.0]",
     "{\"lookahead\": 1}|{\"lookahed\": 1}|c.json: steering.lookahed: unknown field (allowed: lead, lookahead)",
