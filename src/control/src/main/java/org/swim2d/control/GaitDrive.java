@@ -37,7 +37,9 @@ public final class GaitDrive implements Drive {
   private final double upper;
   private final PdController pd;
   private final double servoRate;
+  private final double maxTorque;
 
+  private double clockStart;
   private double lastPhase;
   private double lastTarget = Double.NaN;
   private double lastTorque;
@@ -99,6 +101,7 @@ public final class GaitDrive implements Drive {
     this.upper = limited ? joint.getUpperLimit() : Double.POSITIVE_INFINITY;
     this.pd = pd;
     this.servoRate = servoRate;
+    this.maxTorque = maxTorque;
     if (pd == null) {
       if (!(Double.isFinite(maxTorque) && maxTorque >= 0 && Double.isFinite(servoRate) && servoRate > 0)) {
         throw new IllegalArgumentException("a servo needs a finite torque limit >= 0 and rate > 0, were "
@@ -127,7 +130,7 @@ public final class GaitDrive implements Drive {
 
   @Override
   public double actuate(double t, PhaseSource.JointAngles angles, RootState root) {
-    double s = t / period + phase;
+    double s = (t - clockStart) / period + phase;
     lastPhase = s;
     double theta = Angles.TWO_PI * (s - Math.floor(s));
     double sin1 = FdlibmSin.sin(theta);
@@ -178,6 +181,36 @@ public final class GaitDrive implements Drive {
       lastTorque = joint.getMotorTorque((float) invDt);
     }
     return lastTorque;
+  }
+
+  /**
+   * Makes this drive the one its joint obeys from time {@code t} (s) on, as a swimmer switching strokes does
+   * ({@link Swimmer#drive}): its clock starts a stroke cycle at {@code t} (s = (t' - t) / T + phase) and, for a
+   * servo, the joint motor gets this stroke's torque limit back. Allocates nothing.
+   */
+  public void engage(double t) {
+    if (!Double.isFinite(t)) {
+      throw new IllegalArgumentException("a stroke starts at a finite time, was " + t);
+    }
+    clockStart = t;
+    limitTorque();
+  }
+
+  /** For a servo, sets its joint motor's torque limit to this stroke's. */
+  void limitTorque() {
+    if (pd == null) {
+      joint.setMaxMotorTorque((float) maxTorque);
+    }
+  }
+
+  /** When this stroke's clock started, s (0 unless {@link #engage}d later). */
+  public double clockStart() {
+    return clockStart;
+  }
+
+  /** A servo's torque limit, N·m (0 for PD). */
+  public double maxTorque() {
+    return maxTorque;
   }
 
   /** True for a servo (its torque is known only after the world step). */

@@ -33,12 +33,14 @@ public final class Swimmer {
   private final RootState rootState = new RootState();
   private final Body root;
   private final float startX;
-  private final float startY;
+  private float startY;
   private final float startAngle;
   private final PhaseSource.JointAngles jointAngles;
-  private final boolean readsRootState;
-  private final boolean steerable;
+  private boolean readsRootState;
+  private boolean steerable;
   private final double surface;
+  private final double gravity;
+  private final boolean pdSign;
 
   private double stepEnergy;
   private double legacyStepEnergy;
@@ -47,7 +49,7 @@ public final class Swimmer {
   private double setDepth = SetPoint.SURFACE.depth();
 
   private Swimmer(CharacterSpec spec, BodyPlan plan, Body[] bodies, RevoluteJoint[] joints, Drive[] drives,
-      Body root, double surface) {
+      Body root, double surface, double gravity, boolean pdSign) {
     this.spec = spec;
     this.plan = plan;
     this.bodies = bodies;
@@ -59,13 +61,22 @@ public final class Swimmer {
     this.startAngle = root.getAngle();
     this.jointAngles = j -> this.joints[j].getJointAngle();
     this.surface = surface;
-    boolean any = false;
-    boolean steers = false;
+    this.gravity = gravity;
+    this.pdSign = pdSign;
     this.servo = new boolean[drives.length];
     for (int i = 0; i < drives.length; i++) {
-      any |= drives[i].readsRoot();
-      steers |= drives[i] instanceof GaitDrive g && g.readsRoot();
       servo[i] = drives[i] instanceof GaitDrive g && g.isServo();
+    }
+    readDrives();
+  }
+
+  /** Which drives read the root and whether a balance layer steers (again after {@link #drive}). */
+  private void readDrives() {
+    boolean any = false;
+    boolean steers = false;
+    for (Drive d : drives) {
+      any |= d.readsRoot();
+      steers |= d instanceof GaitDrive g && g.readsRoot();
     }
     this.readsRootState = any;
     this.steerable = steers;
@@ -143,7 +154,8 @@ public final class Swimmer {
             reaction, passive);
       }
     }
-    return new Swimmer(spec, plan, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())], surface);
+    return new Swimmer(spec, plan, bodies, joints, drives, bodies[spec.bodyIndex(spec.root())], surface,
+        world.world().getGravity().length(), legacy.contains(Legacy.PD_SIGN));
   }
 
   /** The phase input of controller {@code c}: time, or the angle of its phase joint. */
@@ -262,6 +274,73 @@ public final class Swimmer {
     stepEnergy += servos;
     legacyStepEnergy += servos;
     stepWork = work * dt;
+  }
+
+  /**
+   * Another stroke of this swimmer's gait: the gait drives {@code params} (a vector of the same character, the same
+   * body) gives, built on this swimmer's joints, for {@link #drive}. The swimmer keeps driving with its current
+   * drives (their torque limits are put back); nothing is added to the world.
+   *
+   * @throws IllegalArgumentException if the character has no gait, the vector is of the wrong length, or its
+   *     morphology slots give another body
+   */
+  public GaitDrive[] gaitDrives(double[] params) {
+    if (spec.gait() == null) {
+      throw new IllegalArgumentException(spec.id() + ": has no gait to switch strokes of");
+    }
+    if (params.length != spec.layout().size()) {
+      throw new IllegalArgumentException(
+          spec.id() + ": expected " + spec.layout().size() + " parameters, got " + params.length);
+    }
+    if (!java.util.Arrays.equals(spec.bodyPlan(params).values(), plan.values())) {
+      throw new IllegalArgumentException(spec.id() + ": a stroke's morphology slots give another body");
+    }
+    GaitDrive[] gait = GaitBuilder.build(spec.gait(), params, spec.gaitOffset(), plan.joints(), bodies, joints,
+        gravity, pdSign);
+    for (Drive d : drives) {
+      if (d instanceof GaitDrive g) {
+        g.limitTorque();
+      }
+    }
+    return gait;
+  }
+
+  /**
+   * Drives the gait joints with {@code gait} (from {@link #gaitDrives}) from time {@code t} (s) on: each starts a
+   * stroke cycle at {@code t} and sets its servo's torque limit ({@link GaitDrive#engage}). Allocates nothing, so a
+   * controller may switch strokes between any two steps.
+   */
+  public void drive(GaitDrive[] gait, double t) {
+    int first = drives.length - gait.length;
+    if (spec.gait() == null || gait.length != spec.gait().joints().size()) {
+      throw new IllegalArgumentException(spec.id() + ": a stroke has one drive per gait joint");
+    }
+    for (int i = 0; i < gait.length; i++) {
+      if (gait[i].jointIndex() != drives[first + i].jointIndex()) {
+        throw new IllegalArgumentException(spec.id() + ": a stroke's drives are in the gait's joint order");
+      }
+    }
+    for (int i = 0; i < gait.length; i++) {
+      gait[i].engage(t);
+      drives[first + i] = gait[i];
+    }
+    readDrives();
+  }
+
+  /**
+   * Before the first step: moves every body {@code depth} m straight down, so that the root centre starts that far
+   * below the surface (an experiment's {@code startDepth}); the start frame's height moves with it, its x and
+   * angle do not.
+   */
+  public void lower(double depth) {
+    if (!(depth >= 0 && Double.isFinite(depth))) {
+      throw new IllegalArgumentException("a start depth must be finite and >= 0, was " + depth);
+    }
+    for (Body b : bodies) {
+      org.jbox2d.common.Vec2 p = b.getPosition();
+      b.setTransform(new org.jbox2d.common.Vec2(p.x, p.y - (float) depth), b.getAngle());
+    }
+    startY = root.getPosition().y;
   }
 
   /** The joints' mechanical work in the last step, sum_j |tau_j qdot_j| dt (J; see {@link #sense}). */

@@ -20,11 +20,12 @@ class CharacterFilesTest {
   @Test
   void everyOriginalIdAndTheNewCreatureIsShipped() {
     assertEquals(
-        List.of("clownfish", "eel", "eelCourse", "fish", "fishCruise", "fishFin", "fishGait", "fishGaitCourse", "frog",
+        List.of("clownfish", "eel", "eelCourse", "eelManoeuvres", "fish", "fishCruise", "fishFin", "fishGait",
+            "fishGaitCourse", "fishGaitManoeuvres", "frog",
             "humanCrawl", "humanCrawlGoal", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly", "humanFlyGait",
             "humanFlyGoal", "humanFlyPolyTraj", "humanFlyRefTraj", "humanFlySwim", "humanFlyTimePhase", "manta",
             "nessie", "paddle", "tadpole", "tadpoleBody", "tadpoleEnergy", "tadpoleGait", "tadpoleGaitCourse",
-            "tadpoleGaussMotor", "tadpoleSineMotor", "turtle"),
+            "tadpoleGaitManoeuvres", "tadpoleGaussMotor", "tadpoleSineMotor", "turtle"),
         TestCharacters.library().ids());
   }
 
@@ -182,7 +183,7 @@ class CharacterFilesTest {
   @Test
   void unknownCharacterListsTheValidNames() {
     var e = assertThrows(InputException.class, () -> TestCharacters.library().load("nosuchcreature"));
-    assertTrue(e.getMessage().startsWith("unknown character 'nosuchcreature' (valid: clownfish, eel, eelCourse, fish, fishCruise,"),
+    assertTrue(e.getMessage().startsWith("unknown character 'nosuchcreature' (valid: clownfish, eel, eelCourse, eelManoeuvres, fish,"),
         e.getMessage());
   }
 

@@ -78,7 +78,8 @@ class ShippedCharactersUnchangedTest {
    * maps in key order, paths by file name, the spec's variant function left out. The spec's gait is left out when
    * it is null (none of the paper's characters has one), so adding it left their digests as they were; so are a
    * character's steering section, an experiment's path (a course's) and start file, and an
-   * experiment's {@code maxEvaluations} when it is 0 (only an experiment of requirements has a budget).
+   * experiment's {@code maxEvaluations} when it is 0 (only an experiment of requirements has a budget) and its
+   * {@code startDepth} when it is 0 (the surface, where every swimmer started before it existed).
    */
   static String canonical(Object o) {
     if (o == null) {
@@ -107,7 +108,8 @@ class ShippedCharactersUnchangedTest {
         try {
           Object value = c.getAccessor().invoke(r);
           if (value == null && Set.of("gait", "steering", "path", "start").contains(c.getName())
-              || c.getName().equals("maxEvaluations") && Long.valueOf(0).equals(value)) {
+              || c.getName().equals("maxEvaluations") && Long.valueOf(0).equals(value)
+              || c.getName().equals("startDepth") && Double.valueOf(0).equals(value)) {
             continue;
           }
           b.append(c.getName()).append('=').append(canonical(value)).append(", ");

@@ -133,7 +133,7 @@ class DistributionIT {
     assertEquals(2, r.status(), r.toString());
     List<String> lines = r.err().lines().toList();
     assertEquals(1, lines.size(), r.toString());
-    assertTrue(lines.get(0).startsWith("swim-optimize: unknown character 'nosuchcreature' (valid: clownfish, eel, eelCourse, fish, "), r.err());
+    assertTrue(lines.get(0).startsWith("swim-optimize: unknown character 'nosuchcreature' (valid: clownfish, eel, eelCourse, eelManoeuvres, fish, "), r.err());
     assertTrue(lines.get(0).contains(" paddle, tadpole, "), r.err());
   }
 

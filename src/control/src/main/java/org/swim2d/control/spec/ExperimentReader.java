@@ -27,7 +27,7 @@ final class ExperimentReader {
       Set.of("name", "description", "seconds", "goalSpeed", "goalDisplacement", "weights",
           "orientationThreshold", "iterations", "stopCost", "printEvery", "population", "sigma",
           "initialValue", "depthThreshold", "settle", "fluidVariants", "requirements", "objective", "fluid",
-          "setPoint", "legacy", "path", "within", "search");
+          "setPoint", "legacy", "path", "within", "search", "startDepth");
   private static final Set<String> SEARCH = Set.of("maxEvaluations", "start");
   private static final Set<String> WEIGHTS = Set.copyOf(Terms.weightNames());
   private static final Set<String> FLUID_VARIANT = Set.of("density", "drag", "weights");
@@ -134,7 +134,8 @@ final class ExperimentReader {
         e.has("sigma") ? e.positive("sigma") : goals ? ExperimentSpec.GOALS_SIGMA : 0.2,
         e.number("initialValue", goals ? 0 : 0.05), e.nonNegative("depthThreshold", 0), e.nonNegative("settle", 0),
         variants, requirements, objective, e.has("fluid") ? fluid(e.get("fluid")) : FluidSpec.NONE,
-        e.has("setPoint") ? setPoint(e.get("setPoint")) : SetPoint.SURFACE, path, maxEvaluations, start);
+        e.has("setPoint") ? setPoint(e.get("setPoint")) : SetPoint.SURFACE, path, maxEvaluations, start,
+        e.nonNegative("startDepth", 0));
   }
 
   /**

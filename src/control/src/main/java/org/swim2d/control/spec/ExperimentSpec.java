@@ -47,6 +47,8 @@ import org.swim2d.physics.FluidParams;
  * @param start a parameter file whose values start the search, slot by slot by name ({@code "search": {"start":
  *     "../params/x.csv"}}; slots it lacks start at {@code initialValue}), e.g. a course from the creature's
  *     straight stroke; null: every slot at {@code initialValue}
+ * @param startDepth how far below the surface the root centre starts, m ({@code "startDepth"}; 0: on the water
+ *     line, as the original placed every swimmer)
  */
 public record ExperimentSpec(
     String name,
@@ -71,7 +73,8 @@ public record ExperimentSpec(
     SetPoint setPoint,
     PathSpec path,
     long maxEvaluations,
-    java.nio.file.Path start) {
+    java.nio.file.Path start,
+    double startDepth) {
   public static final String DEFAULT = "default";
   /**
    * The default budget of evaluations of an experiment of requirements: about four times the longest restart the
@@ -95,6 +98,9 @@ public record ExperimentSpec(
     }
     Objects.requireNonNull(fluid, "fluid");
     Objects.requireNonNull(setPoint, "setPoint");
+    if (!(startDepth >= 0 && Double.isFinite(startDepth))) {
+      throw new IllegalArgumentException(name + ": the start depth must be finite and >= 0, was " + startDepth);
+    }
     if (path != null) {
       if (objective == null) {
         throw new IllegalArgumentException(name + ": a course needs an objective");
@@ -213,14 +219,14 @@ public record ExperimentSpec(
   public ExperimentSpec withWeights(Weights w) {
     return new ExperimentSpec(name, description, seconds, goalSpeed, goalDisplacement, w, orientationThreshold,
         iterations, stopCost, printEvery, population, sigma, initialValue, depthThreshold, settleSeconds,
-        fluidVariants, requirements, objective, fluid, setPoint, path, maxEvaluations, start);
+        fluidVariants, requirements, objective, fluid, setPoint, path, maxEvaluations, start, startDepth);
   }
 
   /** The same experiment scored in one fluid only (what each variant of a robust experiment runs). */
   public ExperimentSpec withoutFluidVariants() {
     return new ExperimentSpec(name, description, seconds, goalSpeed, goalDisplacement, weights,
         orientationThreshold, iterations, stopCost, printEvery, population, sigma, initialValue, depthThreshold,
-        settleSeconds, List.of(), requirements, objective, fluid, setPoint, path, maxEvaluations, start);
+        settleSeconds, List.of(), requirements, objective, fluid, setPoint, path, maxEvaluations, start, startDepth);
   }
 
   public boolean isDefault() {

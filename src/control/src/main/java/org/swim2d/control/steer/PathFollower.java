@@ -1,6 +1,5 @@
 package org.swim2d.control.steer;
 
-import org.jbox2d.dynamics.Body;
 import org.swim2d.control.Angles;
 import org.swim2d.control.Episode;
 import org.swim2d.control.StepObserver;
@@ -8,79 +7,34 @@ import org.swim2d.control.Swimmer;
 import org.swim2d.control.spec.PathSpec;
 
 /**
- * Steers a swimmer along a {@link PathSpec}: after every step it reads the root's position and pitch, checks
- * whether the next waypoint is reached (the root centre within its radius; then the one after, from the reached
- * waypoint on), and sets the balance layer's set-point ({@link Swimmer#steer}) for the next step from
- * {@link LineOfSight} guidance on the current leg:
+ * Steers a swimmer along a {@link PathSpec} by set-points: after every step its {@link PathTracker} reads the
+ * root's position and pitch, checks whether the next waypoint is reached and computes {@link LineOfSight}
+ * guidance on the current leg, and the follower sets the balance layer's set-point ({@link Swimmer#steer}) for
+ * the next step:
  *
  * <ul>
  *   <li>pitch: the desired heading chi_d, limited to {@code lead} rad from the swimmer's pitch psi
- *       ({@code psi + clamp(wrap(chi_d - psi), +-lead)}), so a turn back is a set-point that leads the swimmer
+ *       ({@code psi + clamp(turn(psi, chi_d), +-lead)}), so a turn back is a set-point that leads the swimmer
  *       round; a turn of nearly pi (|wrap| > 0.9 pi) goes the way that passes through nose down, through the
- *       water and not out of it;
+ *       water and not out of it ({@link PathTracker#turn});
  *   <li>depth: {@code d + cos(psi) (d_path - d)} with the leg's depth d_path at the swimmer's projection: the
  *       balance layer's depth term acts through the body, so it is weighed by how level the body is and reversed
  *       when the swimmer swims upside down after a turn.
  * </ul>
  *
- * After the last waypoint it swims level at that waypoint's depth, facing the way the last leg went. Per waypoint it keeps
- * the time it was reached, the closest approach, and the cross-track error on the leg to it (max |e| and RMS over
- * the steps the leg was current). Allocates nothing per step.
+ * After the last waypoint it swims level at that waypoint's depth, facing the way the last leg went. The
+ * per-waypoint statistics are the tracker's. Allocates nothing per step.
  */
 public final class PathFollower implements StepObserver {
-  /** Turns of more than this are ties between the two ways round. */
-  private static final double TIE = 0.9 * Math.PI;
-
   private final Swimmer swimmer;
-  private final PathSpec path;
   private final SteeringGains gains;
-  private final Body root;
-  private final double[] wx;
-  private final double[] wd;
-  private final double[] radius;
-  private final double[] reachedAt;
-  private final double[] closest;
-  private final double[] maxCross;
-  private final double[] sumSquares;
-  private final long[] legSteps;
-  private final LineOfSight los = new LineOfSight();
-
-  private double legX;
-  private double legDepth;
-  private int next;
-  private double x;
-  private double depth;
-  private double pitch;
-  private double holdHeading;
-  /** The root's distance from the waypoint steered to after the last step (NaN before one), and that step's time. */
-  private double lastDistance = Double.NaN;
-  private double lastTime;
+  private final PathTracker tracker;
 
   /** A follower of {@code path} that sets {@code swimmer}'s set-point at once (for the first step). */
   public PathFollower(Swimmer swimmer, PathSpec path, SteeringGains gains) {
     this.swimmer = swimmer;
-    this.path = path;
     this.gains = gains;
-    this.root = swimmer.root();
-    int n = path.size();
-    wx = new double[n];
-    wd = new double[n];
-    radius = new double[n];
-    reachedAt = new double[n];
-    closest = new double[n];
-    maxCross = new double[n];
-    sumSquares = new double[n];
-    legSteps = new long[n];
-    for (int k = 0; k < n; k++) {
-      wx[k] = path.get(k).x();
-      wd[k] = path.get(k).depth();
-      radius[k] = path.get(k).radius();
-    }
-    java.util.Arrays.fill(reachedAt, Double.NaN);
-    java.util.Arrays.fill(closest, Double.POSITIVE_INFINITY);
-    sense();
-    legX = x;
-    legDepth = depth;
+    this.tracker = new PathTracker(swimmer, path, gains.lookahead());
     update(0);
   }
 
@@ -94,102 +48,37 @@ public final class PathFollower implements StepObserver {
    * frame; the leg to it starts where the swimmer is now, and the target counts as not reached yet.
    */
   public void moveTarget(double targetX, double targetDepth) {
-    if (path.size() != 1) {
-      throw new IllegalStateException("only a one-waypoint follower has a target to move");
-    }
-    if (!(Double.isFinite(targetX) && Double.isFinite(targetDepth))) {
-      throw new IllegalArgumentException("a target must be finite, was " + targetX + ", " + targetDepth);
-    }
-    wx[0] = targetX;
-    wd[0] = Math.max(0, targetDepth);
-    sense();
-    legX = x;
-    legDepth = depth;
-    next = 0;
-    reachedAt[0] = Double.NaN;
-    lastDistance = Double.NaN;
-    closest[0] = Double.POSITIVE_INFINITY;
-    maxCross[0] = 0;
-    sumSquares[0] = 0;
-    legSteps[0] = 0;
-  }
-
-  private void sense() {
-    x = root.getPosition().x - swimmer.startX();
-    depth = swimmer.surface() - root.getPosition().y;
-    pitch = Angles.wrap((double) root.getAngle() - swimmer.startAngle());
+    tracker.moveTarget(targetX, targetDepth);
   }
 
   private void update(double t) {
-    sense();
-    int n = wx.length;
-    while (next < n) {
-      double d = Math.hypot(x - wx[next], depth - wd[next]);
-      closest[next] = Math.min(closest[next], d);
-      if (d > radius[next]) {
-        lastDistance = d;
-        lastTime = t;
-        break;
-      }
-      reachedAt[next] = entered(lastTime, lastDistance, t, d, radius[next]);
-      lastDistance = Double.NaN;
-      holdHeading = wx[next] >= legX ? 0 : Math.PI;
-      legX = wx[next];
-      legDepth = wd[next];
-      next++;
-    }
-    double heading;
-    double pathDepth;
-    if (next < n) {
-      los.update(x, depth, legX, legDepth, wx[next], wd[next], gains.lookahead());
-      double e = los.crossTrack();
-      maxCross[next] = Math.max(maxCross[next], Math.abs(e));
-      sumSquares[next] += e * e;
-      legSteps[next]++;
-      heading = los.heading();
-      pathDepth = los.pathDepth();
-    } else {
-      heading = holdHeading;
-      pathDepth = wd[n - 1];
-    }
-    double turn = turn(pitch, heading);
+    tracker.update(t);
+    double pitch = tracker.pitch();
+    double depth = tracker.depth();
+    double turn = PathTracker.turn(pitch, tracker.heading());
     double lead = gains.lead();
     double setPitch = Angles.wrap(pitch + Math.max(-lead, Math.min(lead, turn)));
-    double setDepth = depth + StrictMath.cos(pitch) * (pathDepth - depth);
+    double setDepth = depth + StrictMath.cos(pitch) * (tracker.pathDepth() - depth);
     swimmer.steer(setPitch, setDepth);
   }
 
-  /**
-   * When the root entered a waypoint's circle of radius r: between the step before (distance d_0 > r at t_0) and
-   * this one (d <= r at t), linearly, t - (t - t_0) (r - d) / (d_0 - d); t itself when there was no step before
-   * outside the circle (d_0 NaN or <= r: the waypoint was inside its circle the moment it became the one steered
-   * to). Reach times so vary continuously with the stroke, not in whole steps: a finish objective of whole steps
-   * is a plateau on which CMA-ES cannot rank its candidates. The course measures use the same rule.
-   */
+  /** As {@link PathTracker#entered}: when the root entered a waypoint's circle, within the step. */
   public static double entered(double t0, double d0, double t, double d, double r) {
-    if (!(d0 > r)) {
-      return t;
-    }
-    return t - (t - t0) * (r - d) / (d0 - d);
+    return PathTracker.entered(t0, d0, t, d, r);
   }
 
-  /**
-   * The turn from pitch {@code from} to heading {@code to}, in [-pi, pi]; a near half turn goes the way whose
-   * midway heading points further down.
-   */
+  /** As {@link PathTracker#turn}. */
   static double turn(double from, double to) {
-    double d = Angles.wrap(to - from);
-    if (Math.abs(d) > TIE) {
-      double other = d - Math.copySign(Angles.TWO_PI, d);
-      if (StrictMath.sin(from + other / 2) < StrictMath.sin(from + d / 2)) {
-        return other;
-      }
-    }
-    return d;
+    return PathTracker.turn(from, to);
+  }
+
+  /** Where the swimmer is along the path, with the per-waypoint statistics. */
+  public PathTracker tracker() {
+    return tracker;
   }
 
   public PathSpec path() {
-    return path;
+    return tracker.path();
   }
 
   public SteeringGains gains() {
@@ -198,67 +87,66 @@ public final class PathFollower implements StepObserver {
 
   /** Waypoints reached so far (the index of the one steered to). */
   public int reached() {
-    return next;
+    return tracker.reached();
   }
 
   /** True once every waypoint is reached. */
   public boolean done() {
-    return next == wx.length;
+    return tracker.done();
   }
 
   /** When waypoint k was reached, s, or NaN. */
   public double reachedAt(int k) {
-    return reachedAt[k];
+    return tracker.reachedAt(k);
   }
 
   /** The closest the root came to waypoint k while it was the one steered to (or when reached), m. */
   public double closest(int k) {
-    return closest[k];
+    return tracker.closest(k);
   }
 
   /** The largest |cross-track error| on the leg to waypoint k, m (0 if the leg was never current). */
   public double maxCrossTrack(int k) {
-    return maxCross[k];
+    return tracker.maxCrossTrack(k);
   }
 
   /** The RMS cross-track error on the leg to waypoint k, m, or NaN if the leg was never current. */
   public double rmsCrossTrack(int k) {
-    return legSteps[k] == 0 ? Double.NaN : Math.sqrt(sumSquares[k] / legSteps[k]);
+    return tracker.rmsCrossTrack(k);
   }
 
   /** The waypoint steered to now, in the start frame: x (m). */
   public double targetX() {
-    return wx[Math.min(next, wx.length - 1)];
+    return tracker.targetX();
   }
 
   /** The waypoint steered to now: depth (m). */
   public double targetDepth() {
-    return wd[Math.min(next, wd.length - 1)];
+    return tracker.targetDepth();
   }
 
   /** The root's distance to the waypoint steered to (the last one once done), m. */
   public double distance() {
-    int k = Math.min(next, wx.length - 1);
-    return Math.hypot(x - wx[k], depth - wd[k]);
+    return tracker.distance();
   }
 
   /** The cross-track error on the current leg after the last step, m (0 once done). */
   public double crossTrack() {
-    return done() ? 0 : los.crossTrack();
+    return tracker.crossTrack();
   }
 
   /** The desired heading of the last step, rad from the start attitude. */
   public double heading() {
-    return done() ? holdHeading : los.heading();
+    return tracker.heading();
   }
 
   /** The start of the current leg in the start frame (the last waypoint reached, or the start): x, m. */
   public double legStartX() {
-    return legX;
+    return tracker.legStartX();
   }
 
   /** The start of the current leg: depth, m. */
   public double legStartDepth() {
-    return legDepth;
+    return tracker.legStartDepth();
   }
 }

@@ -12,11 +12,13 @@ import java.util.concurrent.Callable;
 import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.InputException;
 import org.swim2d.control.Legacy;
+import org.swim2d.control.spec.CharacterLibrary;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.control.spec.PathReader;
 import org.swim2d.control.spec.PathSpec;
 import org.swim2d.control.spec.Waypoint;
+import org.swim2d.control.steer.ManoeuvreFollower;
 import org.swim2d.control.steer.SteeringGains;
 import org.swim2d.optimize.course.CourseResult;
 import org.swim2d.optimize.course.CourseRun;
@@ -24,12 +26,14 @@ import org.swim2d.optimize.course.RecordedGains;
 import org.swim2d.optimize.course.WaypointResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.io.ParameterSet;
 import org.swim2d.optimize.run.RunRecord;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
@@ -56,7 +60,10 @@ import picocli.CommandLine.Spec;
     },
     footer = {"", "Examples:",
       "  swim-optimize follow eel params/eel.csv --path paths/course.json",
-      "  swim-optimize follow eel params/eel.csv --path paths/course.json --lookahead 1.5 --json"})
+      "  swim-optimize follow eel params/eel.csv --path paths/course.json --lookahead 1.5 --json",
+      "  swim-optimize follow eelManoeuvres --strokes cruise=params/eelManoeuvres_cruise.csv,"
+          + "climb=params/eelManoeuvres_climb.csv,dive=params/eelManoeuvres_dive.csv,"
+          + "turn=params/eelManoeuvres_turn.csv --path paths/zig.json"})
 final class FollowCommand implements Callable<Integer> {
   /** Episode length when neither --seconds nor the path's last time limit gives one, s. */
   static final double DEFAULT_SECONDS = 120;
@@ -88,6 +95,18 @@ final class FollowCommand implements Callable<Integer> {
           + "parameter file's '# lead:' line, else the character's steering section, else 0.5).")
   Double lead;
 
+  @Option(names = "--strokes", paramLabel = "NAME=FILE,...",
+      description = "Switch named strokes instead of steering one stroke's set-point: cruise=FILE,climb=FILE,"
+          + "dive=FILE,turn=FILE, one parameter file of the character each (docs/steering.md, \"Manoeuvre "
+          + "strokes\"); the words are then <character> [<experiment>]. The lookahead comes from the cruise "
+          + "file's '# lookahead:' line, else the character's, else 1; --lookahead overrides it.")
+  String strokes;
+
+  @Option(names = "--thresholds", paramLabel = "E1,E2",
+      description = "With --strokes: the selector's heading errors, rad, 0 <= E1 < E2 <= pi: up to E1 cruise, "
+          + "up to E2 climb or dive, beyond it turn (default: 0.2,1.2).")
+  String thresholds;
+
   @Option(names = "--json", description = "Print one JSON object instead of the table.")
   boolean json;
 
@@ -97,6 +116,12 @@ final class FollowCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
+    if (strokes != null) {
+      return switched();
+    }
+    if (thresholds != null) {
+      throw new InputException("--thresholds: only with --strokes");
+    }
     Replay replay = Replay.read(spec, words, fluid);
     EpisodeSettings settings = replay.settings();
     CharacterSpec character = replay.character();
@@ -104,18 +129,8 @@ final class FollowCommand implements Callable<Integer> {
     Path file = replay.file();
     ParameterSet params = replay.params();
     SteeringGains gains = gains(RecordedGains.of(params, file, character.steeringGains(params.toArray())));
-    PathSpec path;
-    if (pathFile != null) {
-      path = PathReader.read(Targets.existingFile("a path file", pathFile.toString()));
-    } else if (experiment.isCourse()) {
-      path = experiment.path();
-    } else {
-      throw new InputException("--path: needed: experiment " + experiment.name() + " of " + character.id()
-          + " is not a course (no \"path\")");
-    }
-    double length = Replay.seconds(seconds,
-        path.lastLimit() == Double.POSITIVE_INFINITY ? DEFAULT_SECONDS : path.lastLimit());
-    StartChecks.atLeastOneStep(length, settings, seconds != null, character.id() + " " + experiment.name());
+    PathSpec path = path(character, experiment);
+    double length = length(path, settings, character, experiment);
     EvaluateCommand.bodyPlan(character, params, file);
     CourseResult r = CourseRun.run(new Evaluator(character, experiment, settings), params.toArray(), path, gains,
         length);
@@ -127,6 +142,150 @@ final class FollowCommand implements Callable<Integer> {
     }
     out.flush();
     return 0;
+  }
+
+  /** --path's file, else the course experiment's own path. */
+  private PathSpec path(CharacterSpec character, ExperimentSpec experiment) {
+    if (pathFile != null) {
+      return PathReader.read(Targets.existingFile("a path file", pathFile.toString()));
+    } else if (experiment.isCourse()) {
+      return experiment.path();
+    }
+    throw new InputException("--path: needed: experiment " + experiment.name() + " of " + character.id()
+        + " is not a course (no \"path\")");
+  }
+
+  /** --seconds, else the path's last time limit, else the default; at least one step. */
+  private double length(PathSpec path, EpisodeSettings settings, CharacterSpec character, ExperimentSpec experiment) {
+    double length = Replay.seconds(seconds,
+        path.lastLimit() == Double.POSITIVE_INFINITY ? DEFAULT_SECONDS : path.lastLimit());
+    StartChecks.atLeastOneStep(length, settings, seconds != null, character.id() + " " + experiment.name());
+    return length;
+  }
+
+  /** {@code --strokes}: the switched strokes along the path. */
+  private Integer switched() {
+    if (words.isEmpty() || words.size() > 2) {
+      throw new ParameterException(spec.commandLine(), "with --strokes, expected <character> [<experiment>], got "
+          + words.size() + " word" + (words.size() == 1 ? "" : "s")
+          + (words.isEmpty() ? "" : ": " + String.join(" ", words)));
+    }
+    Map<ManoeuvreFollower.Manoeuvre, Path> files = strokeFiles(strokes);
+    ManoeuvreFollower.Thresholds rule = thresholds(thresholds);
+    EpisodeSettings given = fluid.settings();
+    CharacterSpec character = CharacterLibrary.locate().load(words.get(0), given.legacy());
+    ExperimentSpec experiment = character.experiment(words.size() == 2 ? words.get(1) : null);
+    EpisodeSettings settings = fluid.settings(experiment);
+    ManoeuvreFollower.Manoeuvre[] all = ManoeuvreFollower.Manoeuvre.values();
+    double[][] vectors = new double[all.length][];
+    ParameterSet cruise = null;
+    for (ManoeuvreFollower.Manoeuvre m : all) {
+      Path file = Targets.existingFile("a parameter file", files.get(m).toString());
+      ParameterSet p = ParameterFile.read(file, character.layout());
+      EvaluateCommand.bodyPlan(character, p, file);
+      vectors[m.ordinal()] = p.toArray();
+      if (m == ManoeuvreFollower.Manoeuvre.CRUISE) {
+        cruise = p;
+      }
+    }
+    Path cruiseFile = files.get(ManoeuvreFollower.Manoeuvre.CRUISE);
+    SteeringGains gains = gains(RecordedGains.of(cruise, cruiseFile, character.steeringGains(cruise.toArray())));
+    PathSpec path = path(character, experiment);
+    double length = length(path, settings, character, experiment);
+    CourseRun.Switched r;
+    try {
+      r = CourseRun.switched(new Evaluator(character, experiment, settings), vectors, path, gains, rule, length);
+    } catch (IllegalArgumentException e) {
+      throw new InputException("--strokes: " + e.getMessage());
+    }
+    PrintWriter out = spec.commandLine().getOut();
+    if (json) {
+      Map<String, Object> m = jsonMap(character, experiment, cruiseFile, path, settings, r.course());
+      m.remove("params");
+      m.remove("lead");
+      Map<String, Object> named = new LinkedHashMap<>();
+      Map<String, Object> in = new LinkedHashMap<>();
+      double[] secondsIn = r.switching().seconds();
+      for (ManoeuvreFollower.Manoeuvre s : all) {
+        named.put(s.id(), files.get(s).toString());
+        in.put(s.id(), secondsIn[s.ordinal()]);
+      }
+      Map<String, Object> j = new LinkedHashMap<>();
+      j.put("character", m.remove("character"));
+      j.put("experiment", m.remove("experiment"));
+      j.put("strokes", named);
+      j.put("thresholds", List.of(rule.cruise(), rule.turn()));
+      j.put("switches", r.switching().switches());
+      j.put("seconds_in", in);
+      j.putAll(m);
+      out.println(toJson(j));
+    } else {
+      StringBuilder what = new StringBuilder("strokes");
+      for (ManoeuvreFollower.Manoeuvre s : all) {
+        what.append(s == all[0] ? " " : ", ").append(s.id()).append(' ').append(files.get(s));
+      }
+      print(out, character, experiment, what.toString(), path, settings, r.course(),
+          "lookahead " + Numbers.brief(gains.lookahead()) + " m, thresholds " + Numbers.brief(rule.cruise()) + ", "
+              + Numbers.brief(rule.turn()) + " rad");
+      double[] secondsIn = r.switching().seconds();
+      StringBuilder times = new StringBuilder();
+      for (ManoeuvreFollower.Manoeuvre s : all) {
+        times.append(s == all[0] ? "" : ", ").append(s.id()).append(' ')
+            .append(Numbers.brief(secondsIn[s.ordinal()])).append(" s");
+      }
+      out.printf("  %d switches; time per stroke: %s%n", r.switching().switches(), times);
+    }
+    out.flush();
+    return 0;
+  }
+
+  /** {@code cruise=FILE,climb=FILE,dive=FILE,turn=FILE}, every stroke once, checked before any file is read. */
+  static Map<ManoeuvreFollower.Manoeuvre, Path> strokeFiles(String text) {
+    Map<ManoeuvreFollower.Manoeuvre, Path> files = new java.util.EnumMap<>(ManoeuvreFollower.Manoeuvre.class);
+    List<String> known = java.util.Arrays.stream(ManoeuvreFollower.Manoeuvre.values())
+        .map(ManoeuvreFollower.Manoeuvre::id).toList();
+    for (String item : text.split(",", -1)) {
+      int eq = item.indexOf('=');
+      if (eq <= 0 || eq == item.length() - 1) {
+        throw new InputException("--strokes: expected NAME=FILE, was '" + item + "'");
+      }
+      String name = item.substring(0, eq).strip();
+      int k = known.indexOf(name);
+      if (k < 0) {
+        throw new InputException("--strokes: unknown stroke '" + name + "' (known: " + String.join(", ", known)
+            + ")");
+      }
+      ManoeuvreFollower.Manoeuvre m = ManoeuvreFollower.Manoeuvre.values()[k];
+      if (files.put(m, Path.of(item.substring(eq + 1).strip())) != null) {
+        throw new InputException("--strokes: " + name + " is given twice");
+      }
+    }
+    for (ManoeuvreFollower.Manoeuvre m : ManoeuvreFollower.Manoeuvre.values()) {
+      if (!files.containsKey(m)) {
+        throw new InputException("--strokes: no " + m.id() + " stroke (needs " + String.join(", ", known) + ")");
+      }
+    }
+    return files;
+  }
+
+  /** {@code E1,E2}, or the default. */
+  static ManoeuvreFollower.Thresholds thresholds(String text) {
+    if (text == null) {
+      return ManoeuvreFollower.Thresholds.DEFAULT;
+    }
+    String[] parts = text.split(",", -1);
+    try {
+      if (parts.length == 2) {
+        double e1 = Double.parseDouble(parts[0].strip());
+        double e2 = Double.parseDouble(parts[1].strip());
+        if (e1 >= 0 && e1 < e2 && e2 <= Math.PI) {
+          return new ManoeuvreFollower.Thresholds(e1, e2);
+        }
+      }
+    } catch (NumberFormatException e) {
+      // reported below
+    }
+    throw new InputException("--thresholds must be E1,E2 with 0 <= E1 < E2 <= pi (rad), was " + text);
   }
 
   /** The options' gains over the ones the parameter file records. */
@@ -195,8 +354,13 @@ final class FollowCommand implements Callable<Integer> {
 
   static void print(PrintWriter out, CharacterSpec character, ExperimentSpec experiment, Path file, PathSpec path,
       EpisodeSettings settings, CourseResult r) {
-    out.printf("%s %s: %s along %s (lookahead %s m, lead %s rad)%n", character.id(), experiment.name(), file,
-        path.name(), Numbers.brief(r.gains().lookahead()), Numbers.brief(r.gains().lead()));
+    print(out, character, experiment, file.toString(), path, settings, r, "lookahead "
+        + Numbers.brief(r.gains().lookahead()) + " m, lead " + Numbers.brief(r.gains().lead()) + " rad");
+  }
+
+  private static void print(PrintWriter out, CharacterSpec character, ExperimentSpec experiment, String what,
+      PathSpec path, EpisodeSettings settings, CourseResult r, String steering) {
+    out.printf("%s %s: %s along %s (%s)%n", character.id(), experiment.name(), what, path.name(), steering);
     out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), RunRecord.describe(settings));
     out.printf("  %-3s %8s %7s %6s %10s %7s %8s %14s %8s %9s%n", "#", "x", "depth", "radius", "reached", "limit",
         "closest", "cross-track max", "rms", "speed");

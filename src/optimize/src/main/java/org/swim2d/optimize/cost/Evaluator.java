@@ -42,11 +42,14 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
   public static final double BLOW_UP_PENALTY = 1e12;
 
   /**
-   * The episode this evaluator runs, not yet stepped (the GUI steps it frame by frame): its swimmer steered to the
-   * experiment's set-point.
+   * The episode this evaluator runs, not yet stepped (the GUI steps it frame by frame): its swimmer at the
+   * experiment's start depth, steered to the experiment's set-point.
    */
   public Episode newEpisode(double[] params) {
     Episode e = Episode.of(character, params, settings);
+    if (experiment.startDepth() > 0) {
+      e.swimmer().lower(experiment.startDepth());
+    }
     e.swimmer().steer(experiment.setPoint());
     return e;
   }

@@ -138,6 +138,69 @@ class FollowCommandTest {
         "swim-optimize: --path: needed: experiment default of minnow is not a course (no \"path\")",
         "swim-optimize: tadpole: has no balance layer to steer (a gait with balance gains, docs/steering.md); "
             + "the paper's controllers always hold the start attitude");
+    assertBadInput(cases, expected);
+  }
+
+  /** {@code t} lies in step {@code step} of 1/60 s: after the step before it ended, at most when it ended. */
+  static void assertWithinStep(int step, double t) {
+    assertTrue(t > (step - 1) / 60.0 && t <= step / 60.0, t + " s is not in step " + step);
+  }
+
+  /** The tadpole's four manoeuvre strokes, as {@code --strokes} takes them, with {@code turn} replaced. */
+  private static String strokes(String turn) {
+    String id = "tadpoleGaitManoeuvres";
+    return "cruise=" + Cli.params(id + "_cruise.csv") + ",climb=" + Cli.params(id + "_climb.csv") + ",dive="
+        + Cli.params(id + "_dive.csv") + ",turn=" + turn;
+  }
+
+  @Test
+  void switchedStrokesTakeTheTadpoleToTheFirstWaypointOfTheLevelCourse() throws IOException {
+    String level = Cli.root().resolve("paths/level.json").toString();
+    String[] args = {"follow", "tadpoleGaitManoeuvres", "--strokes",
+        strokes(Cli.params("tadpoleGaitManoeuvres_turn.csv")), "--path", level, "--seconds", "30", "--json"};
+    Cli.Run r = Cli.run(args);
+    assertEquals(0, r.status(), r.toString());
+    JsonNode j = JSON.readTree(r.out());
+    assertEquals(1, j.get("reached").asInt(), r.out());
+    JsonNode w = j.get("waypoints").get(0);
+    // 6 m on at 0.5 m deep, weaving between climb and dive: within the step of 1727
+    assertEquals(28.776315, w.get("reached_at").asDouble(), 1e-6, r.out());
+    assertTrue(w.get("closest").asDouble() <= 0.5);
+    assertTrue(w.get("cross_track_max").asDouble() < 0.5, "close to the leg: " + w);
+    assertEquals(16, j.get("switches").asInt());
+    assertEquals(330 / 60.0, j.get("seconds_in").get("cruise").asDouble(), 1e-9);
+    assertEquals(672 / 60.0, j.get("seconds_in").get("climb").asDouble(), 1e-9);
+    assertEquals(798 / 60.0, j.get("seconds_in").get("dive").asDouble(), 1e-9);
+    assertEquals(0, j.get("seconds_in").get("turn").asDouble(), 0, "never more than 1.2 rad off");
+    assertEquals(1800, j.get("steps").asLong());
+    assertEquals(r.out(), Cli.run(args).out(), "the same to the bit");
+  }
+
+  @Test
+  void badStrokesAreOneLineAndExitTwo() throws IOException {
+    String level = Cli.root().resolve("paths/level.json").toString();
+    String good = Cli.params("tadpoleGaitManoeuvres_turn.csv");
+    Path shortFile = tmp.resolve("short.csv");
+    Files.writeString(shortFile, "0.05,\n".repeat(33));
+    List<List<String>> cases = List.of(
+        List.of("follow", "tadpoleGaitManoeuvres", "--strokes", strokes(good) + ",glide=" + good, "--path", level),
+        List.of("follow", "tadpoleGaitManoeuvres", "--strokes", "cruise=" + good + ",climb=" + good, "--path", level),
+        List.of("follow", "tadpoleGaitManoeuvres", "--strokes", strokes(tmp.resolve("missing.csv").toString()),
+            "--path", level),
+        List.of("follow", "tadpoleGaitManoeuvres", "--strokes", strokes(shortFile.toString()), "--path", level),
+        List.of("follow", "tadpoleGaitManoeuvres", "--strokes", strokes(good), "--thresholds", "1.2,0.2",
+            "--path", level));
+    List<String> expected = List.of(
+        "swim-optimize: --strokes: unknown stroke 'glide' (known: cruise, climb, dive, turn)",
+        "swim-optimize: --strokes: no dive stroke (needs cruise, climb, dive, turn)",
+        "swim-optimize: " + tmp.resolve("missing.csv") + ": file not found",
+        "swim-optimize: " + shortFile + ": expected 34 values, got 33",
+        "swim-optimize: --thresholds must be E1,E2 with 0 <= E1 < E2 <= pi (rad), was 1.2,0.2");
+    assertBadInput(cases, expected);
+  }
+
+  /** Each case exits 2 with its one line on stderr, nothing on stdout, and writes nothing into tmp. */
+  private void assertBadInput(List<List<String>> cases, List<String> expected) throws IOException {
     try (var files = Files.list(tmp)) {
       long before = files.count();
       for (int i = 0; i < cases.size(); i++) {
@@ -151,10 +214,5 @@ class FollowCommandTest {
         assertEquals(before, after.count(), "nothing written");
       }
     }
-  }
-
-  /** {@code t} lies in step {@code step} of 1/60 s: after the step before it ended, at most when it ended. */
-  static void assertWithinStep(int step, double t) {
-    assertTrue(t > (step - 1) / 60.0 && t <= step / 60.0, t + " s is not in step " + step);
   }
 }

@@ -37,6 +37,21 @@ class RequirementsEvaluationTest {
   }
 
   @Test
+  void anExperimentsStartDepthPutsTheSwimmerThatFarDown() throws IOException {
+    CharacterSpec c = swimmer("{\"name\": \"default\", \"seconds\": 1, \"startDepth\": 2, \"requirements\": {"
+        + "\"depth\": {\"atLeast\": 1.5}}}");
+    Evaluator ev = new Evaluator(c, c.experiment(null), EpisodeSettings.defaults());
+    var e = ev.newEpisode(X);
+    var s = e.swimmer();
+    assertEquals(2, s.surface() - s.root().getPosition().y, 1e-5, "the root centre 2 m below the water line");
+    assertEquals(s.root().getPosition().y, s.startY(), 0);
+    e.release();
+    // one second later it is still about 2 m down (the surface start would be at most 1 m down by then)
+    RequirementResult depth = get(ev.evaluate(X), "depth");
+    assertTrue(depth.holds() && depth.value() > 1.5 && depth.value() < 2.5, "shallowest " + depth.value());
+  }
+
+  @Test
   void measuresAgreeWithTheStatisticsAndTheCostIsObjectivePlusPenalty() throws IOException {
     CharacterSpec c = swimmer("{\"name\": \"default\", \"seconds\": 3, \"requirements\": {"
         + "\"distance\": {\"atLeast\": 100}, \"energy\": {\"atMost\": 1e6}, \"depth\": {\"atMost\": 0.001},"
