@@ -113,4 +113,35 @@ class ManoeuvreFollowerTest {
     assertEquals((float) other[1].maxTorque(), s.joint(other[1].jointIndex()).getMaxMotorTorque(), 0);
     assertThrows(IllegalArgumentException.class, () -> s.gaitDrives(new double[3]));
   }
+
+  @Test
+  void stepsAndSwitchesAllocateNothing() throws IOException {
+    com.sun.management.ThreadMXBean threads =
+        (com.sun.management.ThreadMXBean) java.lang.management.ManagementFactory.getThreadMXBean();
+    org.junit.jupiter.api.Assumptions.assumeTrue(threads.isThreadAllocatedMemorySupported(),
+        "no per-thread allocation counter on this JVM");
+    threads.setThreadAllocatedMemoryEnabled(true);
+    Episode e = episode();
+    Swimmer s = e.swimmer();
+    double[][] strokes = strokes(s.spec());
+    ManoeuvreFollower f = new ManoeuvreFollower(s, new PathSpec("ahead", List.of(Waypoint.at(50, 0.5, 0.1))),
+        SteeringGains.DEFAULT, strokes, Thresholds.DEFAULT);
+    // besides the follower's own selections, a switch between two prebuilt strokes every 7 steps
+    GaitDrive[][] two = {s.gaitDrives(strokes[1]), s.gaitDrives(strokes[2])};
+    e.observe(f).observe(ep -> {
+      if (ep.steps() % 7 == 0) {
+        s.drive(two[(int) (ep.steps() / 7 % 2)], ep.time());
+      }
+    });
+    assertTrue(e.run(600));
+    long best = Long.MAX_VALUE;
+    for (int attempt = 0; attempt < 5; attempt++) {
+      long t0 = threads.getCurrentThreadAllocatedBytes();
+      long t1 = threads.getCurrentThreadAllocatedBytes();
+      assertTrue(e.run(300));
+      long t2 = threads.getCurrentThreadAllocatedBytes();
+      best = Math.min(best, (t2 - t1) - (t1 - t0));
+    }
+    assertEquals(0, best);
+  }
 }
