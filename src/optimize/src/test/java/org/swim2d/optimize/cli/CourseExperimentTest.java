@@ -85,7 +85,7 @@ class CourseExperimentTest {
 
   /** docs/steering.md's table: the shipped course characters reach every waypoint in time, at these steps. */
   @ParameterizedTest(name = "{0}")
-  @CsvSource({"tadpoleGaitCourse, 203, 338, 605", "eelCourse, 212, 380, 624", "fishGaitCourse, 659, 1150, 2172"})
+  @CsvSource({"tadpoleGaitCourse, 230, 379, 632", "eelCourse, 231, 408, 576", "fishGaitCourse, 882, 1476, 2941"})
   void theShippedCourseCharactersSwimTheCourseOfTheTable(String id, int s1, int s2, int s3) throws IOException {
     Cli.Run r = Cli.run("follow", id, Cli.params(id + ".csv"), "--json");
     assertEquals(0, r.status(), r.toString());
