@@ -108,6 +108,9 @@ final class ListCommand implements Callable<Integer> {
     if (e.settleSeconds() > 0) {
       g.add("after " + Numbers.format(e.settleSeconds()) + " s");
     }
+    if (e.startDepth() > 0) {
+      g.add("from " + Numbers.format(e.startDepth()) + " m deep");
+    }
     if (!e.fluidVariants().isEmpty()) {
       g.add("mean of " + e.fluidVariants().size() + " fluids");
     }
