@@ -56,6 +56,7 @@ public final class ManoeuvreFollower implements StepObserver {
   private final PathTracker tracker;
   private final Thresholds thresholds;
   private final GaitDrive[][] strokes;
+  private final double cruiseLead;
   private final double[] period;
   private final double[] secondsIn = new double[ALL.length];
 
@@ -71,12 +72,22 @@ public final class ManoeuvreFollower implements StepObserver {
    */
   public ManoeuvreFollower(Swimmer swimmer, PathSpec path, SteeringGains gains, double[][] strokes,
       Thresholds thresholds) {
+    this(swimmer, path, gains, strokes, thresholds, false);
+  }
+
+  /**
+   * As above; with {@code steerCruise} the cruise stroke is steered every step by the set-point follower's law
+   * ({@link PathFollower}, with the lead of {@code gains}) instead of holding the set-point it was selected with.
+   */
+  public ManoeuvreFollower(Swimmer swimmer, PathSpec path, SteeringGains gains, double[][] strokes,
+      Thresholds thresholds, boolean steerCruise) {
     if (strokes.length != ALL.length) {
       throw new IllegalArgumentException("needs " + ALL.length + " strokes (cruise, climb, dive, turn), got "
           + strokes.length);
     }
     this.swimmer = swimmer;
     this.thresholds = thresholds;
+    this.cruiseLead = steerCruise ? gains.lead() : 0;
     this.tracker = new PathTracker(swimmer, path, gains.lookahead());
     this.strokes = new GaitDrive[strokes.length][];
     this.period = new double[strokes.length];
@@ -109,6 +120,8 @@ public final class ManoeuvreFollower implements StepObserver {
     if (c > cycles) {
       cycles = c;
       select(t);
+    } else if (cruiseLead > 0 && current == Manoeuvre.CRUISE.ordinal()) {
+      PathFollower.steer(swimmer, tracker, cruiseLead);
     }
   }
 
@@ -127,7 +140,11 @@ public final class ManoeuvreFollower implements StepObserver {
       selectedAt = t;
       cycles = 0;
     }
-    swimmer.steer(tracker.pitch(), Math.max(0, tracker.depth()));
+    if (cruiseLead > 0 && m == Manoeuvre.CRUISE.ordinal()) {
+      PathFollower.steer(swimmer, tracker, cruiseLead);
+    } else {
+      swimmer.steer(tracker.pitch(), Math.max(0, tracker.depth()));
+    }
   }
 
   /** Where the swimmer is along the path, with the per-waypoint statistics. */

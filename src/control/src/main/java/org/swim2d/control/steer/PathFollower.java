@@ -53,10 +53,14 @@ public final class PathFollower implements StepObserver {
 
   private void update(double t) {
     tracker.update(t);
+    steer(swimmer, tracker, gains.lead());
+  }
+
+  /** Sets {@code swimmer}'s set-point from {@code tracker}'s last update with {@code lead}, as above. */
+  static void steer(Swimmer swimmer, PathTracker tracker, double lead) {
     double pitch = tracker.pitch();
     double depth = tracker.depth();
     double turn = PathTracker.turn(pitch, tracker.heading());
-    double lead = gains.lead();
     double setPitch = Angles.wrap(pitch + Math.max(-lead, Math.min(lead, turn)));
     double setDepth = depth + StrictMath.cos(pitch) * (tracker.pathDepth() - depth);
     swimmer.steer(setPitch, setDepth);

@@ -107,6 +107,12 @@ final class FollowCommand implements Callable<Integer> {
           + "up to E2 climb or dive, beyond it turn (default: 0.2,1.2).")
   String thresholds;
 
+  @Option(names = "--steer-cruise",
+      description = "With --strokes: steer the cruise stroke by set-points every step, as the set-point "
+          + "follower does (with --lead, else the cruise file's '# lead:', else 0.5), instead of holding the "
+          + "set-point it was selected with.")
+  boolean steerCruise;
+
   @Option(names = "--json", description = "Print one JSON object instead of the table.")
   boolean json;
 
@@ -119,8 +125,8 @@ final class FollowCommand implements Callable<Integer> {
     if (strokes != null) {
       return switched();
     }
-    if (thresholds != null) {
-      throw new InputException("--thresholds: only with --strokes");
+    if (thresholds != null || steerCruise) {
+      throw new InputException((steerCruise ? "--steer-cruise" : "--thresholds") + ": only with --strokes");
     }
     Replay replay = Replay.read(spec, words, fluid);
     EpisodeSettings settings = replay.settings();
@@ -194,7 +200,8 @@ final class FollowCommand implements Callable<Integer> {
     double length = length(path, settings, character, experiment);
     CourseRun.Switched r;
     try {
-      r = CourseRun.switched(new Evaluator(character, experiment, settings), vectors, path, gains, rule, length);
+      r = CourseRun.switched(new Evaluator(character, experiment, settings), vectors, path, gains, rule, steerCruise,
+          length);
     } catch (IllegalArgumentException e) {
       throw new InputException("--strokes: " + e.getMessage());
     }
@@ -202,7 +209,9 @@ final class FollowCommand implements Callable<Integer> {
     if (json) {
       Map<String, Object> m = jsonMap(character, experiment, cruiseFile, path, settings, r.course());
       m.remove("params");
-      m.remove("lead");
+      if (!steerCruise) {
+        m.remove("lead");
+      }
       Map<String, Object> named = new LinkedHashMap<>();
       Map<String, Object> in = new LinkedHashMap<>();
       double[] secondsIn = r.switching().seconds();
@@ -215,6 +224,7 @@ final class FollowCommand implements Callable<Integer> {
       j.put("experiment", m.remove("experiment"));
       j.put("strokes", named);
       j.put("thresholds", List.of(rule.cruise(), rule.turn()));
+      j.put("steer_cruise", steerCruise);
       j.put("switches", r.switching().switches());
       j.put("seconds_in", in);
       j.putAll(m);
@@ -226,7 +236,8 @@ final class FollowCommand implements Callable<Integer> {
       }
       print(out, character, experiment, what.toString(), path, settings, r.course(),
           "lookahead " + Numbers.brief(gains.lookahead()) + " m, thresholds " + Numbers.brief(rule.cruise()) + ", "
-              + Numbers.brief(rule.turn()) + " rad");
+              + Numbers.brief(rule.turn()) + " rad"
+              + (steerCruise ? ", cruise steered with lead " + Numbers.brief(gains.lead()) + " rad" : ""));
       double[] secondsIn = r.switching().seconds();
       StringBuilder times = new StringBuilder();
       for (ManoeuvreFollower.Manoeuvre s : all) {

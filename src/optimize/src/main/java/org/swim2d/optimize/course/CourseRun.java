@@ -72,17 +72,18 @@ public final class CourseRun {
   /**
    * Runs the strokes {@code strokes} (one vector per {@link ManoeuvreFollower.Manoeuvre}, in its order) of
    * {@code evaluator}'s character along {@code path}, switched by a {@link ManoeuvreFollower} with the lookahead of
-   * {@code gains} and {@code thresholds}, for at most {@code seconds}; the swimmer is built with the first stroke.
+   * {@code gains} and {@code thresholds} (with {@code steerCruise}, the cruise stroke steered by set-points with
+   * the lead of {@code gains}), for at most {@code seconds}; the swimmer is built with the first stroke.
    *
    * @throws InputException if the character has no balance layer to steer
    * @throws ImpossibleBodyException if the first vector's body cannot be built
    */
   public static Switched switched(Evaluator evaluator, double[][] strokes, PathSpec path, SteeringGains gains,
-      ManoeuvreFollower.Thresholds thresholds, double seconds) {
+      ManoeuvreFollower.Thresholds thresholds, boolean steerCruise, double seconds) {
     Episode e = evaluator.newEpisode(strokes[0]);
     try {
       Swimmer s = steerable(evaluator, e);
-      ManoeuvreFollower follower = new ManoeuvreFollower(s, path, gains, strokes, thresholds);
+      ManoeuvreFollower follower = new ManoeuvreFollower(s, path, gains, strokes, thresholds, steerCruise);
       CourseResult r = course(evaluator, e, follower, follower.tracker(), path, gains, seconds);
       ManoeuvreFollower.Manoeuvre[] all = ManoeuvreFollower.Manoeuvre.values();
       double[] in = new double[all.length];

@@ -174,6 +174,13 @@ class FollowCommandTest {
     assertEquals(0, j.get("seconds_in").get("turn").asDouble(), 0, "never more than 1.2 rad off");
     assertEquals(1800, j.get("steps").asLong());
     assertEquals(r.out(), Cli.run(args).out(), "the same to the bit");
+    // the cruise stroke steered by set-points (lead 0.5) instead of held: there a little sooner
+    String[] steered = java.util.Arrays.copyOf(args, args.length + 1);
+    steered[args.length] = "--steer-cruise";
+    JsonNode k = JSON.readTree(Cli.run(steered).out());
+    assertTrue(k.get("steer_cruise").asBoolean());
+    assertEquals(28.196804, k.get("waypoints").get(0).get("reached_at").asDouble(), 1e-6, k.toString());
+    assertEquals(255 / 60.0, k.get("seconds_in").get("cruise").asDouble(), 1e-9);
   }
 
   @Test
@@ -189,13 +196,15 @@ class FollowCommandTest {
             "--path", level),
         List.of("follow", "tadpoleGaitManoeuvres", "--strokes", strokes(shortFile.toString()), "--path", level),
         List.of("follow", "tadpoleGaitManoeuvres", "--strokes", strokes(good), "--thresholds", "1.2,0.2",
-            "--path", level));
+            "--path", level),
+        List.of("follow", "tadpoleGaitManoeuvres", good, "--steer-cruise", "--path", level));
     List<String> expected = List.of(
         "swim-optimize: --strokes: unknown stroke 'glide' (known: cruise, climb, dive, turn)",
         "swim-optimize: --strokes: no dive stroke (needs cruise, climb, dive, turn)",
         "swim-optimize: " + tmp.resolve("missing.csv") + ": file not found",
         "swim-optimize: " + shortFile + ": expected 34 values, got 33",
-        "swim-optimize: --thresholds must be E1,E2 with 0 <= E1 < E2 <= pi (rad), was 1.2,0.2");
+        "swim-optimize: --thresholds must be E1,E2 with 0 <= E1 < E2 <= pi (rad), was 1.2,0.2",
+        "swim-optimize: --steer-cruise: only with --strokes");
     assertBadInput(cases, expected);
   }
 
