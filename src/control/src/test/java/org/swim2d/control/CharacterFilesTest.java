@@ -23,6 +23,7 @@ class CharacterFilesTest {
         List.of("clownfish", "eel", "eelCourse", "eelManoeuvres", "fish", "fishCruise", "fishFin", "fishGait",
             "fishGaitCourse", "fishGaitManoeuvres", "frog",
             "humanCrawl", "humanCrawlGoal", "humanCrawlRefTraj", "humanCrawlSwim", "humanFly", "humanFlyGait",
+            "humanFlyGaitCourse",
             "humanFlyGoal", "humanFlyPolyTraj", "humanFlyRefTraj", "humanFlySwim", "humanFlyTimePhase", "manta",
             "nessie", "paddle", "tadpole", "tadpoleBody", "tadpoleEnergy", "tadpoleGait", "tadpoleGaitCourse",
             "tadpoleGaitManoeuvres", "tadpoleGaussMotor", "tadpoleSineMotor", "turtle"),
@@ -166,7 +167,7 @@ class CharacterFilesTest {
   /** The course characters swim the shipped course with their stroke and both steering gains optimized. */
   @ParameterizedTest
   @CsvSource({"eelCourse, eel, 19, 37, 70", "tadpoleGaitCourse, tadpoleGait, 19, 37, 70",
-      "fishGaitCourse, fishGait, 25, 49, 94"})
+      "fishGaitCourse, fishGait, 25, 49, 94", "humanFlyGaitCourse, humanFlyGait, 15, 28, 54"})
   void theCourseCharactersFollowTheShippedCourse(String id, String base, double t1, double t2, double t3) {
     CharacterSpec c = TestCharacters.library().load(id);
     CharacterSpec b = TestCharacters.library().load(base);

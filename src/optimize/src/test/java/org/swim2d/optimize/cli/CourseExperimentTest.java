@@ -85,7 +85,8 @@ class CourseExperimentTest {
 
   /** docs/steering.md's table: the shipped course characters reach every waypoint in time, at these steps. */
   @ParameterizedTest(name = "{0}")
-  @CsvSource({"tadpoleGaitCourse, 230, 379, 632", "eelCourse, 231, 408, 576", "fishGaitCourse, 882, 1476, 2941"})
+  @CsvSource({"tadpoleGaitCourse, 230, 379, 632", "eelCourse, 231, 408, 576", "fishGaitCourse, 882, 1476, 2941",
+      "humanFlyGaitCourse, 716, 1285, 2105"})
   void theShippedCourseCharactersSwimTheCourseOfTheTable(String id, int s1, int s2, int s3) throws IOException {
     Cli.Run r = Cli.run("follow", id, Cli.params(id + ".csv"), "--json");
     assertEquals(0, r.status(), r.toString());
