@@ -83,6 +83,25 @@ class CourseExperimentTest {
     return out;
   }
 
+  /**
+   * docs/steering.md's thrifty strokes (the least work within the same limits): every waypoint in time, the replay's
+   * work the optimizer's recorded cost, a small fraction of the finish stroke's.
+   */
+  @ParameterizedTest(name = "{0}")
+  @CsvSource({"tadpoleGaitCourse, 25", "eelCourse, 15", "fishGaitCourse, 400"})
+  void theThriftyStrokesSwimTheCourseOnLittleWork(String id, double atMost) throws IOException {
+    java.nio.file.Path params = java.nio.file.Path.of(Cli.params(id + "_thrifty.csv"));
+    Cli.Run r = Cli.run("follow", id, "thrifty", params.toString(), "--json");
+    assertEquals(0, r.status(), r.toString());
+    JsonNode j = JSON.readTree(r.out());
+    assertEquals(3, j.get("reached").asInt(), r.out());
+    assertTrue(j.get("all_in_time").asBoolean(), r.out());
+    double cost = java.nio.file.Files.readAllLines(params).stream().filter(l -> l.startsWith("# cost: "))
+        .mapToDouble(l -> Double.parseDouble(l.substring("# cost: ".length()))).findFirst().orElseThrow();
+    assertEquals(cost, j.get("work").asDouble(), 1e-9 * cost, r.out());
+    assertTrue(cost <= atMost, id + ": " + cost);
+  }
+
   /** docs/steering.md's table: the shipped course characters reach every waypoint in time, at these steps. */
   @ParameterizedTest(name = "{0}")
   @CsvSource({"tadpoleGaitCourse, 230, 379, 632", "eelCourse, 231, 408, 576", "fishGaitCourse, 882, 1476, 2941",
