@@ -2,7 +2,8 @@
 # Performance benchmarks (docs/performance.md). Not a test: nothing here fails on a slow machine.
 #
 #   1. episode vs bare JBox2D vs fluid alone, per character, interleaved in one warm JVM (Interleaved), and the
-#      same benchmarks under JMH with the GC profiler (allocation per step); one table (BenchReport); then what
+#      same benchmarks under JMH with the GC profiler (allocation per step); one table (BenchReport); the steering
+#      layers against the same episode and bare JBox2D (SteeringOverhead); then what
 #      building an optimized body per evaluation costs, and its allocation per step (BodyBuildBench);
 #   2. end to end, as whole commands: tadpole highIters, 300 human iterations, 4 restarts on 1 vs 2 threads, and
 #      the optimizer's overhead (time outside episodes); the default engine: one restart's evaluations per second
@@ -137,8 +138,14 @@ echo "    JMH with -prof gc ..." >&2
 java "${props[@]}" -jar "$jar" 'org.swim2d.bench.(EpisodeBench|StepPartsBench|SteadyStepBench)' -f 1 -wi 2 -w 1 -i 3 -r 1 \
   -jvmArgs "-Dswim2d.originalParams=$orig" -prof gc -rf json -rff "$out/jmh.json" >"$out/jmh.log" 2>&1
 
+echo "    steering: the eel along paths/course.json, follower and switched strokes (SteeringOverhead) ..." >&2
+java "${props[@]}" -cp "$jar" org.swim2d.bench.SteeringOverhead "${INTERLEAVED_SECONDS:-12}" >"$out/steering.txt" 2>"$out/steering.log"
+
 echo
 java -cp "$jar" org.swim2d.bench.BenchReport "$out/interleaved.txt" "$out/jmh.json" | tee "$out/table.md"
+echo
+echo "steering (ms per episode; RATIO shadow/plain follower/plain switched/plain plain/bare shadow/bare follower/bare switched/bare rounds):"
+cat "$out/steering.txt"
 echo
 echo "    building the body per evaluation (BodyBuildBench, -prof gc) ..." >&2
 java "${props[@]}" -jar "$jar" 'org.swim2d.bench.BodyBuildBench' -f 1 -wi 2 -w 1 -i 3 -r 1 \

@@ -140,7 +140,7 @@ public final class Interleaved {
     return System.nanoTime() - t0;
   }
 
-  private static void runRounds(Timed[] variants, double seconds, int batch, RoundSink sink) {
+  static void runRounds(Timed[] variants, double seconds, int batch, RoundSink sink) {
     long end = System.nanoTime() + (long) (seconds * 1e9);
     int round = 0;
     while (System.nanoTime() < end || round < 3) {

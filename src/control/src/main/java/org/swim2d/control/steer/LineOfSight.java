@@ -20,7 +20,20 @@ public final class LineOfSight {
   private double crossTrack;
   private double alongTrack;
   private double pathDepth;
-  private double distance;
+  private double x;
+  private double h;
+  private double bx;
+  private double bdepth;
+  // The leg of the last update and what depends on it alone (its length, direction and angle alpha): a leg is the
+  // same for many steps, so these are computed once per leg, with the same arithmetic, the same bits.
+  private double legAx = Double.NaN;
+  private double legAdepth;
+  private double legBx;
+  private double legBdepth;
+  private double length;
+  private double cos;
+  private double sin;
+  private double alpha;
 
   /**
    * Guidance for a swimmer at {@code (x, depth)} on the leg from {@code (ax, adepth)} to {@code (bx, bdepth)}
@@ -29,20 +42,31 @@ public final class LineOfSight {
   public LineOfSight update(double x, double depth, double ax, double adepth, double bx, double bdepth,
       double lookahead) {
     double h = -depth;
+    this.x = x;
+    this.h = h;
+    this.bx = bx;
+    this.bdepth = bdepth;
     double dx = bx - ax;
     double dh = adepth - bdepth; // (-bdepth) - (-adepth)
-    double length = Math.sqrt(dx * dx + dh * dh);
-    distance = Math.hypot(bx - x, -bdepth - h);
+    if (Double.compare(ax, legAx) != 0 || Double.compare(adepth, legAdepth) != 0 || Double.compare(bx, legBx) != 0
+        || Double.compare(bdepth, legBdepth) != 0) { // bit for bit, so -0.0 is not 0.0
+      legAx = ax;
+      legAdepth = adepth;
+      legBx = bx;
+      legBdepth = bdepth;
+      length = Math.sqrt(dx * dx + dh * dh);
+      cos = dx / length;
+      sin = dh / length;
+      alpha = StrictMath.atan2(dh, dx);
+    }
     if (length == 0) {
       // A leg of no length (a waypoint on its predecessor): chase the waypoint.
       crossTrack = 0;
       alongTrack = 0;
       pathDepth = bdepth;
-      heading = distance == 0 ? 0 : StrictMath.atan2(-bdepth - h, bx - x);
+      heading = distance() == 0 ? 0 : StrictMath.atan2(-bdepth - h, bx - x);
       return this;
     }
-    double cos = dx / length;
-    double sin = dh / length;
     double rx = x - ax;
     double rh = h + adepth;
     alongTrack = rx * cos + rh * sin;
@@ -50,7 +74,7 @@ public final class LineOfSight {
     double s = Math.max(0, Math.min(length, alongTrack));
     pathDepth = adepth + (bdepth - adepth) * (s / length);
     if (alongTrack + lookahead <= length) {
-      heading = StrictMath.atan2(dh, dx) + StrictMath.atan(-crossTrack / lookahead);
+      heading = alpha + StrictMath.atan(-crossTrack / lookahead);
     } else {
       heading = StrictMath.atan2(-bdepth - h, bx - x);
     }
@@ -77,8 +101,8 @@ public final class LineOfSight {
     return pathDepth;
   }
 
-  /** The swimmer's distance to B, m. */
+  /** The swimmer's distance to B at the last update, m (computed when asked: a follower's tracker has its own). */
   public double distance() {
-    return distance;
+    return Math.hypot(bx - x, -bdepth - h);
   }
 }
