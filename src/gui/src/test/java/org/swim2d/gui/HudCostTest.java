@@ -231,4 +231,41 @@ class HudCostTest {
       assertEquals(e.get("holds").asBoolean(), r.holds(), r.name());
     }
   }
+
+  /**
+   * A course experiment in the window is the evaluator's episode: swum along its own path with its gains, pristine,
+   * its result frozen at the last waypoint with the cost and requirements evaluate --json prints, bit for bit.
+   */
+  @org.junit.jupiter.api.Test
+  void aCourseExperimentsHudAtItsFinishIsEvaluates() throws Exception {
+    Path file = TestFiles.paths().params().resolve("eelCourse.csv");
+    TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "eelCourse", file.toString(), "--json");
+    assertEquals(0, cli.status(), cli.err());
+    JsonNode expected = new ObjectMapper().readTree(cli.out());
+    SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
+    assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
+        new org.swim2d.gui.scene.ScenePart("eelCourse", "default", file, null)),
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
+    app.setPaused(true);
+    long steps = expected.get("steps").asLong();
+    for (long k = 0; k < steps - 1; k++) {
+      app.stepOnce();
+    }
+    assertNull(app.simulation().hud().atEnd(), "not frozen before the last waypoint");
+    app.stepOnce();
+    HudState hud = app.simulation().hud();
+    assertTrue(hud.pristine(), "the course's own path and gains: the evaluator's episode");
+    assertNotNull(hud.atEnd(), "frozen at the last waypoint");
+    assertEquals(expected.get("cost").asDouble(), hud.atEnd().cost(), 0.0);
+    var goals = hud.atEnd().goals().requirements();
+    assertEquals(3, goals.size());
+    for (var r : goals) {
+      JsonNode e = expected.get("requirements").get(r.name());
+      assertEquals(e.get("value").asDouble(), r.value(), 0.0, r.name());
+      assertTrue(r.holds(), r.name());
+    }
+    // Another path is not the evaluator's episode.
+    assertTrue(app.loadPath(TestFiles.root().resolve("paths/zig.json")), app.lastError());
+    assertFalse(app.simulation().hud().pristine());
+  }
 }

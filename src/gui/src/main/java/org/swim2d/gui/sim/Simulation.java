@@ -130,7 +130,9 @@ public final class Simulation {
       episode.observe(steering);
       if (path != null && steerable()) {
         steering.follower = new PathFollower(episode.swimmer(), path, gains);
-        pristine = false;
+        if (!ownCourse()) {
+          pristine = false;
+        }
       } else {
         path = null;
         target = false;
@@ -146,10 +148,28 @@ public final class Simulation {
   public boolean step() {
     boolean ok = episode.step();
     interaction.removeFallenBombs();
-    if (cost != null && atEnd == null && (!ok || episode.steps() == endStep)) {
+    if (cost != null && atEnd == null && (!ok || episode.steps() == endStep || courseFinished())) {
       atEnd = endResult();
     }
     return ok;
+  }
+
+  /**
+   * True if the follower swims the one character's course experiment along its own path with the gains its
+   * parameters give: the evaluator's episode ({@link Evaluator#follower}), which ends at the last waypoint.
+   */
+  private boolean ownCourse() {
+    if (scene.parts().size() != 1 || steering == null || steering.follower == null) {
+      return false;
+    }
+    LoadedScene.Part p = scene.parts().get(0);
+    return p.experiment().isCourse() && path == p.experiment().path()
+        && gains.equals(p.spec().steeringGains(p.params()));
+  }
+
+  /** True once the evaluator's own course episode has reached its last waypoint: where its result is taken. */
+  private boolean courseFinished() {
+    return steering != null && steering.follower != null && steering.follower.done() && ownCourse();
   }
 
   /**
