@@ -3,12 +3,12 @@ package org.swim2d.control.measure;
 import org.swim2d.control.Episode;
 import org.swim2d.control.Swimmer;
 import org.swim2d.control.spec.PathSpec;
-import org.swim2d.control.steer.PathFollower;
+import org.swim2d.control.steer.PathTracker;
 
 /**
- * A course's waypoints as the path follower reaches them ({@link org.swim2d.control.steer.PathFollower}'s rule:
+ * A course's waypoints as the path follower reaches them ({@link org.swim2d.control.steer.PathTracker}'s rule:
  * the root centre within the waypoint's radius, in order, at the time interpolated within the step,
- * {@link PathFollower#entered}; the start, (0, 0) of the start frame, counts at t = 0),
+ * {@link PathTracker#entered}; the start, (0, 0) of the start frame, counts at t = 0),
  * with each waypoint's closest approach before its time limit while it was the one steered to. What the
  * {@code waypoint} requirements and the {@code finish} objective read. Allocates nothing per step.
  */
@@ -67,7 +67,7 @@ final class CourseProgress {
         lastTime = t;
         break;
       }
-      reachedAt[next] = PathFollower.entered(lastTime, lastDistance, t, d, radius[next]);
+      reachedAt[next] = PathTracker.entered(lastTime, lastDistance, t, d, radius[next]);
       lastDistance = Double.NaN;
       next++;
     }

@@ -66,16 +66,6 @@ public final class PathFollower implements StepObserver {
     swimmer.steer(setPitch, setDepth);
   }
 
-  /** As {@link PathTracker#entered}: when the root entered a waypoint's circle, within the step. */
-  public static double entered(double t0, double d0, double t, double d, double r) {
-    return PathTracker.entered(t0, d0, t, d, r);
-  }
-
-  /** As {@link PathTracker#turn}. */
-  static double turn(double from, double to) {
-    return PathTracker.turn(from, to);
-  }
-
   /** Where the swimmer is along the path, with the per-waypoint statistics. */
   public PathTracker tracker() {
     return tracker;

@@ -41,10 +41,10 @@ class PathFollowerTest {
   void aWaypointIsReachedWhenTheRootCrossedItsCircleWithinTheStep() {
     // 0.7 m from the waypoint at 1.0 s, 0.4 m at 1.1 s: the radius 0.5 m was crossed two thirds of the way from
     // 0.7 to 0.4, at 1.1 - 0.1 (0.5 - 0.4) / (0.7 - 0.4) = 1.0666... s.
-    assertEquals(1.0 + 0.2 / 3, PathFollower.entered(1.0, 0.7, 1.1, 0.4, 0.5), 1e-12);
-    assertEquals(1.1, PathFollower.entered(1.0, 0.5, 1.1, 0.4, 0.5), 0, "on the circle at the step before");
-    assertEquals(1.1, PathFollower.entered(0, Double.NaN, 1.1, 0.4, 0.5), 0, "inside from the start");
-    assertEquals(1.1, PathFollower.entered(1.0, 0.9, 1.1, 0.5, 0.5), 1e-12, "entered just as the step ended");
+    assertEquals(1.0 + 0.2 / 3, PathTracker.entered(1.0, 0.7, 1.1, 0.4, 0.5), 1e-12);
+    assertEquals(1.1, PathTracker.entered(1.0, 0.5, 1.1, 0.4, 0.5), 0, "on the circle at the step before");
+    assertEquals(1.1, PathTracker.entered(0, Double.NaN, 1.1, 0.4, 0.5), 0, "inside from the start");
+    assertEquals(1.1, PathTracker.entered(1.0, 0.9, 1.1, 0.5, 0.5), 1e-12, "entered just as the step ended");
   }
 
   private Episode episode() throws IOException {
@@ -108,9 +108,9 @@ class PathFollowerTest {
     f.afterStep(episode());
     assertEquals(-Math.PI / 2 - 0.5, s.setPoint().pitch(), 1e-6);
     // A swimmer upside down facing -x whose waypoint lies ahead of the start turns back the same way round.
-    assertEquals(Math.PI, PathFollower.turn(Math.PI, 0), 0);
-    assertEquals(-Math.PI, PathFollower.turn(0, Math.PI), 0);
-    assertEquals(0.3, PathFollower.turn(0, 0.3), 1e-15);
+    assertEquals(Math.PI, PathTracker.turn(Math.PI, 0), 0);
+    assertEquals(-Math.PI, PathTracker.turn(0, Math.PI), 0);
+    assertEquals(0.3, PathTracker.turn(0, 0.3), 1e-15);
   }
 
   @Test
