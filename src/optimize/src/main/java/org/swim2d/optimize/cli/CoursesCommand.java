@@ -15,11 +15,12 @@ import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.control.spec.PathSpec;
 import org.swim2d.control.spec.RandomPaths;
 import org.swim2d.control.spec.SteeringGains;
+import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.course.CourseResult;
 import org.swim2d.optimize.course.CourseRun;
 import org.swim2d.optimize.course.RecordedGains;
-import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.replay.Replay;
 import org.swim2d.optimize.run.RunRecord;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -117,7 +118,7 @@ final class CoursesCommand implements Callable<Integer> {
     if (what.seconds() != null) {
       throw new InputException("--seconds: each course ends at its last waypoint or its last time limit");
     }
-    Replay replay = Replay.read(spec, what, fluid);
+    Replay replay = what.replay(spec, fluid);
     ExperimentSpec experiment = replay.experiment();
     RandomPaths bounds = experiment.randomPaths() == null ? RandomPaths.defaults(seed, count)
         : experiment.randomPaths();

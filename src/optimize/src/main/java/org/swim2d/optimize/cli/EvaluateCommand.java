@@ -4,7 +4,6 @@ import java.io.PrintWriter;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.swim2d.control.EpisodeSettings;
@@ -20,6 +19,9 @@ import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.AtomicFiles;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.io.ParameterSet;
+import org.swim2d.optimize.replay.Replay;
+import org.swim2d.optimize.replay.Statistics;
+import org.swim2d.optimize.replay.TraceWriter;
 import org.swim2d.optimize.run.EvaluationRecord;
 import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.StartChecks;
@@ -56,9 +58,6 @@ import picocli.CommandLine.Spec;
       "  swim-optimize evaluate paddle speed2 params/paddle_speed2.csv --seconds 30 --json",
       "  swim-optimize evaluate tadpole runs/tadpole-20261213-101500/params.csv --trace trace.csv"})
 final class EvaluateCommand implements Callable<Integer> {
-  /** Longest episode {@code --seconds} accepts: a simulated day. */
-  static final double MAX_SECONDS = 86_400;
-
   @Spec CommandSpec spec;
 
   @Mixin ReplayOptions what;
@@ -77,13 +76,13 @@ final class EvaluateCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
-    Replay replay = Replay.read(spec, what, fluid);
+    Replay replay = what.replay(spec, fluid);
     EpisodeSettings settings = replay.settings();
     CharacterSpec character = replay.character();
     ExperimentSpec experiment = replay.experiment();
     Path file = replay.file();
     ParameterSet params = replay.params();
-    double length = Replay.seconds(what.seconds(), experiment.seconds());
+    double length = what.seconds(experiment.seconds());
     StartChecks.atLeastOneStep(length, settings, what.seconds() != null, character.id() + " " + experiment.name());
     if (trace != null) {
       checkNewFile(trace, file, "--trace");

@@ -13,6 +13,7 @@ import java.util.Map;
 import java.util.concurrent.Callable;
 import org.swim2d.control.base.InputException;
 import org.swim2d.control.base.InputFiles;
+import org.swim2d.optimize.io.InputPaths;
 import org.swim2d.optimize.run.EvaluationRecord;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -67,7 +68,7 @@ final class FieldsCommand implements Callable<Integer> {
         }
         r = EvaluationRecord.parse(new String(in, StandardCharsets.UTF_8));
       } else {
-        Path p = Targets.existingFile("an evaluate --json file", file);
+        Path p = InputPaths.existingFile("an evaluate --json file", file);
         r = EvaluationRecord.read(p);
       }
     } catch (IllegalArgumentException e) {

@@ -5,8 +5,6 @@ import org.swim2d.control.base.InputException;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.setting.Setting;
-import org.swim2d.physics.FluidParams;
-import org.swim2d.physics.WorldSettings;
 import picocli.CommandLine.Command;
 
 /**
@@ -28,7 +26,7 @@ public final class FluidOptions extends SettingOptions {
 
   /** The episode settings these options describe; an {@link InputException} naming the option if one is bad. */
   public EpisodeSettings settings() {
-    return values().episode(FluidParams.water(), WorldSettings.defaults());
+    return values().episode();
   }
 
   /**
@@ -37,7 +35,7 @@ public final class FluidOptions extends SettingOptions {
    * effective fluid and stepping run.json records.
    */
   public EpisodeSettings settings(ExperimentSpec experiment) {
-    return values().episode(experiment.fluidOver(FluidParams.water()), experiment.world());
+    return values().episode(experiment);
   }
 
   /** {@code v}, or an {@link InputException} naming the option if it is not finite. */

@@ -26,9 +26,12 @@ import org.swim2d.optimize.course.CourseResult;
 import org.swim2d.optimize.course.CourseRun;
 import org.swim2d.optimize.course.RecordedGains;
 import org.swim2d.optimize.course.WaypointResult;
+import org.swim2d.optimize.io.InputPaths;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.io.ParameterSet;
+import org.swim2d.optimize.replay.Replay;
+import org.swim2d.optimize.replay.Statistics;
 import org.swim2d.optimize.run.EvaluationRecord;
 import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.StartChecks;
@@ -134,7 +137,7 @@ final class FollowCommand implements Callable<Integer> {
     if (thresholds != null || steerCruise) {
       throw new InputException((steerCruise ? "--steer-cruise" : "--thresholds") + ": only with --strokes");
     }
-    Replay replay = Replay.read(spec, what, fluid);
+    Replay replay = what.replay(spec, fluid);
     EpisodeSettings settings = replay.settings();
     CharacterSpec character = replay.character();
     ExperimentSpec experiment = replay.experiment();
@@ -220,7 +223,7 @@ final class FollowCommand implements Callable<Integer> {
   /** --path's file, else the course experiment's own path. */
   private PathSpec path(CharacterSpec character, ExperimentSpec experiment) {
     if (pathFile != null) {
-      return PathReader.read(Targets.existingFile("a path file", pathFile.toString()));
+      return PathReader.read(InputPaths.existingFile("a path file", pathFile.toString()));
     } else if (experiment.isCourse()) {
       return experiment.path();
     }
@@ -230,7 +233,7 @@ final class FollowCommand implements Callable<Integer> {
 
   /** --seconds, else the path's last time limit, else the default; at least one step. */
   private double length(PathSpec path, EpisodeSettings settings, CharacterSpec character, ExperimentSpec experiment) {
-    double length = Replay.seconds(what.seconds(),
+    double length = what.seconds(
         path.lastLimit() == Double.POSITIVE_INFINITY ? DEFAULT_SECONDS : path.lastLimit());
     StartChecks.atLeastOneStep(length, settings, what.seconds() != null, character.id() + " " + experiment.name());
     return length;
@@ -254,7 +257,7 @@ final class FollowCommand implements Callable<Integer> {
     double[][] vectors = new double[all.length][];
     ParameterSet cruise = null;
     for (ManoeuvreFollower.Manoeuvre m : all) {
-      Path file = Targets.existingFile("a parameter file", files.get(m).toString());
+      Path file = InputPaths.existingFile("a parameter file", files.get(m).toString());
       ParameterSet p = ParameterFile.read(file, character.layout());
       EvaluateCommand.bodyPlan(character, p, file);
       vectors[m.ordinal()] = p.toArray();

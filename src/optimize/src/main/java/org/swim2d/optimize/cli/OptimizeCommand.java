@@ -6,15 +6,17 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
-import org.swim2d.control.base.InputException;
+import org.swim2d.optimize.launch.Optimization;
+import org.swim2d.optimize.launch.OptimizationRequest;
 import org.swim2d.optimize.setting.Setting;
-import org.swim2d.search.SearchSettings;
+import org.swim2d.optimize.setting.SettingValues;
+import org.swim2d.search.SearchListener;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.ParentCommand;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.ParentCommand;
 import picocli.CommandLine.Spec;
 
 /**
@@ -63,7 +65,14 @@ import picocli.CommandLine.Spec;
       "",
       "Exit status: 0 ok, 1 internal error, 2 bad input (nothing written), 130 interrupted."})
 class OptimizeCommand implements Callable<Integer> {
-  static final int MAX_THREADS = 1024;
+  static final int MAX_THREADS = OptimizationRequest.MAX_THREADS;
+
+  /**
+   * Sees every search after the run folder's journal ({@link Optimization#run(PrintWriter, PrintStream,
+   * SearchListener)}). Nothing in the product sets it: a test's main sets it to pause a real process at a chosen
+   * generation and kill it there, a step count instead of a clock (InterruptResumeTest).
+   */
+  static volatile SearchListener watcher = SearchListener.NONE;
 
   @Spec CommandSpec spec;
 
@@ -129,8 +138,13 @@ class OptimizeCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
-    Optimization optimization = resume != null ? Optimization.resume(this) : Optimization.plan(this);
-    return optimization.run();
+    return Optimization.of(request()).run(out(), stderr(), watcher);
+  }
+
+  /** What the words and options ask for, as a value the optimizer runs without this command. */
+  OptimizationRequest request() {
+    return new OptimizationRequest(words, SettingValues.copyOf(search.values(), fluid.values()), maxSeconds,
+        threads, out, resume, quiet);
   }
 
   PrintWriter out() {
@@ -141,15 +155,7 @@ class OptimizeCommand implements Callable<Integer> {
     return spec.commandLine().getErr();
   }
 
-  /** {@code --threads}, checked, or every core. */
-  int threads() {
-    return threads == null ? SearchSettings.defaultThreads() : range("--threads", threads, 1, MAX_THREADS);
-  }
-
   static int range(String option, int v, int min, int max) {
-    if (v < min || v > max) {
-      throw new InputException(option + " must be in [" + min + ", " + max + "], was " + v);
-    }
-    return v;
+    return OptimizationRequest.range(option, v, min, max);
   }
 }

@@ -2,6 +2,9 @@ package org.swim2d.optimize.cli;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.swim2d.control.base.InputException;
+import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.replay.Replay;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
@@ -12,6 +15,9 @@ import picocli.CommandLine.Parameters;
  * render): {@code <character> [<experiment>] <params.csv>} and {@code --seconds}.
  */
 public final class ReplayOptions {
+  /** Longest episode {@code --seconds} accepts: a simulated day. */
+  static final double MAX_SECONDS = 86_400;
+
   @Parameters(arity = "0..*", paramLabel = "<character> [<experiment>] <params.csv>", hideParamSyntax = true,
       description = "A character ID from characters/ (or a path to a .json character file), optionally one of "
           + "its experiments, and the parameter file to replay.")
@@ -40,5 +46,24 @@ public final class ReplayOptions {
           + (words.isEmpty() ? "" : ": " + String.join(" ", words)));
     }
     return words;
+  }
+
+  /** The words checked first, then the fluid options, then the files. */
+  Replay replay(CommandSpec spec, FluidOptions fluid) {
+    List<String> checked = replayWords(spec);
+    return Replay.read(checked, fluid.settings(), fluid::settings);
+  }
+
+  /** {@code --seconds} checked, or {@code fallback} if it was not given. */
+  double seconds(double fallback) {
+    if (seconds == null) {
+      return fallback;
+    }
+    double length = FluidOptions.finite("--seconds", seconds);
+    if (length <= 0 || length > MAX_SECONDS) {
+      throw new InputException("--seconds must be in (0, " + Numbers.format(MAX_SECONDS) + "], was "
+          + Numbers.format(length));
+    }
+    return length;
   }
 }

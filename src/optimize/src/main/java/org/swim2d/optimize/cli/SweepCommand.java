@@ -10,6 +10,11 @@ import java.util.concurrent.Callable;
 import org.swim2d.control.base.InputException;
 import org.swim2d.control.base.Messages;
 import org.swim2d.control.load.CharacterLibrary;
+import org.swim2d.optimize.io.InputPaths;
+import org.swim2d.optimize.launch.LocalSweep;
+import org.swim2d.optimize.launch.Optimization;
+import org.swim2d.optimize.launch.TaskCommands;
+import org.swim2d.optimize.launch.TaskRun;
 import org.swim2d.optimize.run.RunMatch;
 import org.swim2d.optimize.run.Versions;
 import org.swim2d.optimize.sweep.SweepFolder;
@@ -17,6 +22,7 @@ import org.swim2d.optimize.sweep.SweepKey;
 import org.swim2d.optimize.sweep.SweepSpec;
 import org.swim2d.optimize.sweep.SweepTask;
 import org.swim2d.search.SearchSettings;
+import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -24,7 +30,6 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
-import picocli.CommandLine;
 
 /**
  * {@code sweep SPEC.json [--list | --count | --out DIR [--task I|auto]]}: a study of many runs (docs/sweeps.md).
@@ -65,6 +70,12 @@ import picocli.CommandLine;
           + "refusal (nothing written: a task whose folder holds a run of other settings, a folder of other files, "
           + "another sweep or process running it), 130 interrupted."})
 final class SweepCommand implements Callable<Integer> {
+  /**
+   * The main class of each child JVM of a local sweep. Nothing in the product changes it: a test's main sets it so
+   * that children pause at a chosen generation (SweepTasksTest), a step count instead of a clock.
+   */
+  static volatile String childMain = SwimOptimize.class.getName();
+
   @Spec CommandSpec spec;
 
   @Parameters(index = "0", paramLabel = "SPEC.json", description = "The sweep spec (docs/authoring.md).")
@@ -108,7 +119,7 @@ final class SweepCommand implements Callable<Integer> {
     }
     int cores = threads == null ? SearchSettings.defaultThreads()
         : SwimOptimize.range("--threads", threads, 1, SwimOptimize.MAX_THREADS);
-    Targets.existingFile("a sweep spec", specFile.toString());
+    InputPaths.existingFile("a sweep spec", specFile.toString());
     SweepSpec sweep = SweepSpec.read(specFile, CharacterLibrary.locate(), planCheck());
     PrintWriter o = spec.commandLine().getOut();
     if (count) {
@@ -129,10 +140,15 @@ final class SweepCommand implements Callable<Integer> {
     if (task != null) {
       SweepTask t = sweep.task(taskIndex(task, System.getenv()));
       SweepFolder.prepare(out, sweep);
-      return TaskRun.run(t, out, cores, rerunStale, expected(t), o, spec.commandLine().getErr());
+      return TaskRun.run(t, out, cores, rerunStale, commands(), o, spec.commandLine().getErr());
     }
     SweepFolder.prepare(out, sweep);
-    return new LocalSweep(sweep, specFile, out, cores, rerunStale, o).run();
+    return new LocalSweep(sweep, specFile, out, cores, rerunStale, o, commands()).run();
+  }
+
+  /** swim-optimize as the tasks run it: in this process, the run each must hold, the children's main. */
+  private static TaskCommands commands() {
+    return new TaskCommands(SwimOptimize::execute, SweepCommand::expected, childMain);
   }
 
   /** The task of {@code --task}: a number, or {@code auto} from the scheduler's environment. */
@@ -186,7 +202,7 @@ final class SweepCommand implements Callable<Integer> {
     } catch (ParameterException e) {
       throw new InputException(Messages.oneLine(e.getMessage()));
     }
-    return Optimization.plan((SwimOptimize) cl.getCommand()).jobs().get(0);
+    return Optimization.plan(((SwimOptimize) cl.getCommand()).request()).jobs().get(0);
   }
 
   /**

@@ -5,8 +5,8 @@ import java.util.Map;
 import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.base.InputException;
 import org.swim2d.control.spec.ExperimentSpec;
-import org.swim2d.optimize.run.ExperimentSearch;
 import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.run.ExperimentSearch;
 import org.swim2d.physics.FluidParams;
 import org.swim2d.physics.WorldSettings;
 import org.swim2d.search.SearchSettings;
@@ -18,9 +18,33 @@ import org.swim2d.search.SearchSettings;
  */
 public final class SettingValues {
   private final Map<Setting, Object> given = new EnumMap<>(Setting.class);
+  private final boolean frozen;
+
+  /** No setting given yet; {@link #put} gives them. */
+  public SettingValues() {
+    this.frozen = false;
+  }
+
+  private SettingValues(SettingValues[] parts) {
+    for (SettingValues p : parts) {
+      given.putAll(p.given);
+    }
+    this.frozen = true;
+  }
+
+  /**
+   * An unmodifiable copy of what {@code parts} give (a row given in two: the later's), for a value that must not
+   * change once made (a run's request).
+   */
+  public static SettingValues copyOf(SettingValues... parts) {
+    return new SettingValues(parts.clone());
+  }
 
   /** Sets {@code s} to {@code value}, of the row's {@link Setting#cliType()}; checked when the settings are made. */
   public SettingValues put(Setting s, Object value) {
+    if (frozen) {
+      throw new UnsupportedOperationException("a copy of settings given is not changed");
+    }
     if (!s.cliType().isInstance(value)) {
       throw new IllegalArgumentException(s.option() + " takes a " + s.cliType().getSimpleName() + ", was " + value);
     }
@@ -93,6 +117,20 @@ public final class SettingValues {
     }
     apply(d, Setting.Group.EPISODE);
     return d.episode();
+  }
+
+  /** The episode settings over the default water and the original's stepping ({@link #episode(FluidParams, WorldSettings)}). */
+  public EpisodeSettings episode() {
+    return episode(FluidParams.water(), WorldSettings.defaults());
+  }
+
+  /**
+   * The episode settings of {@code experiment}: its own fluid over the default water ({@code "fluid"} in the
+   * character file) and its own world ({@link ExperimentSpec#world()}), the given settings over that. This is the
+   * effective fluid and stepping run.json records.
+   */
+  public EpisodeSettings episode(ExperimentSpec experiment) {
+    return episode(experiment.fluidOver(FluidParams.water()), experiment.world());
   }
 
   private void apply(Draft d, Setting.Group group) {

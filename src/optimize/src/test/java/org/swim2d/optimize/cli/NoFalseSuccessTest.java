@@ -26,6 +26,7 @@ import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.optimize.TestSwimmers;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.optimize.launch.Optimization;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
 import org.swim2d.optimize.run.RunJournal;

@@ -12,7 +12,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
-import java.util.Set;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -172,16 +171,6 @@ class OptimizeCommandTest {
     optimize(alone, "paddle", "speed2", "--iterations", "2", "--seed", "3");
     assertArrayEquals(Files.readAllBytes(alone.resolve("params.csv")),
         Files.readAllBytes(out.resolve("paddle_speed2/params.csv")));
-  }
-
-  @Test
-  void aCharacterNameStartsANewGroup() {
-    CharacterLibrary lib = CharacterLibrary.locate();
-    List<String> pairs = Targets.parse(lib, List.of("paddle", "speed1", "tadpole", "highIters", "humanFly"), Set.of())
-        .stream().map(Targets.Target::runName).toList();
-    assertEquals(List.of("paddle_speed1", "tadpole_highIters", "humanFly"), pairs);
-    assertEquals(List.of("paddle", "tadpole"),
-        Targets.parse(lib, List.of("paddle", "tadpole"), Set.of()).stream().map(Targets.Target::runName).toList());
   }
 
   private static String[] concat(String[] a, String... b) {

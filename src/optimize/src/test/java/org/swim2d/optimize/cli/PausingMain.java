@@ -19,7 +19,7 @@ public final class PausingMain {
   private PausingMain() {}
 
   public static void main(String[] args) {
-    LocalSweep.childMain = PausingMain.class.getName();
+    SweepCommand.childMain = PausingMain.class.getName();
     String at = System.getProperty("swim2d.test.pause");
     if (at != null) {
       String[] rg = at.split(":");
@@ -27,7 +27,7 @@ public final class PausingMain {
       long generation = Long.parseLong(rg[1]);
       CountDownLatch release = new CountDownLatch(1);
       Runtime.getRuntime().addShutdownHook(new Thread(release::countDown, "pausing-main-release"));
-      Optimization.watcher = new SearchListener() {
+      OptimizeCommand.watcher = new SearchListener() {
         @Override
         public void onCheckpoint(RestartState state) {
           if (state.restart() == restart && state.engine().iteration() == generation) {

@@ -15,15 +15,16 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.swim2d.control.load.CharacterLibrary;
 import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.launch.Optimization;
 import org.swim2d.optimize.setting.Effective;
 import org.swim2d.optimize.setting.Range;
 import org.swim2d.optimize.setting.Setting;
 import org.swim2d.optimize.sweep.SweepKey;
 import org.swim2d.optimize.sweep.SweepSpec;
 import org.swim2d.optimize.sweep.SweepTask;
+import picocli.CommandLine;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Model.OptionSpec;
-import picocli.CommandLine;
 
 /**
  * The one table of settings ({@link Setting}): each row is an option of swim-optimize (its episode rows also of
@@ -192,7 +193,7 @@ class SettingsTableTest {
     args.addAll(List.of("--threads", "1", "--quiet"));
     CommandLine cl = SwimOptimize.commandLine(System.out, System.err);
     cl.parseArgs(args.toArray(new String[0]));
-    return Optimization.plan((SwimOptimize) cl.getCommand()).jobs().get(0);
+    return Optimization.plan(((SwimOptimize) cl.getCommand()).request()).jobs().get(0);
   }
 
   private static Effective effective(Optimization.Job job) {

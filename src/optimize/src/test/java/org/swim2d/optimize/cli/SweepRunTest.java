@@ -17,6 +17,7 @@ import org.junit.jupiter.api.Order;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestMethodOrder;
 import org.junit.jupiter.api.io.TempDir;
+import org.swim2d.optimize.launch.LocalSweep;
 
 /**
  * A small sweep run twice: on all cores here (one child JVM per task) and as shards, {@code --task 0..N-1} each

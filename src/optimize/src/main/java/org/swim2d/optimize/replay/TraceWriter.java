@@ -1,11 +1,11 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.replay;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import org.jbox2d.dynamics.Body;
-import org.swim2d.control.Episode;
 import org.swim2d.control.Drive;
+import org.swim2d.control.Episode;
 import org.swim2d.control.StepObserver;
 import org.swim2d.control.Swimmer;
 
@@ -14,18 +14,18 @@ import org.swim2d.control.Swimmer;
  * time, the root body's pose and velocity, and for each joint its angle, the PD target and the torque applied.
  * Body state is JBox2D's float, written with {@link Float#toString}; times, targets and torques are doubles.
  */
-final class TraceWriter implements StepObserver {
+public final class TraceWriter implements StepObserver {
   private final Writer out;
   private final StringBuilder row = new StringBuilder(256);
   private Drive[] driveOfJoint;
   private long rows;
 
-  TraceWriter(Writer out) {
+  public TraceWriter(Writer out) {
     this.out = out;
   }
 
   /** The header line for a swimmer: fixed columns, then {@code <joint>.angle,<joint>.target,<joint>.torque}. */
-  static String header(Swimmer s) {
+  public static String header(Swimmer s) {
     StringBuilder h = new StringBuilder("time,x,y,angle,vx,vy,omega");
     for (int j = 0; j < s.jointCount(); j++) {
       String name = s.spec().joints().get(j).name();
@@ -72,7 +72,7 @@ final class TraceWriter implements StepObserver {
   }
 
   /** Data rows written (one per step). */
-  long rows() {
+  public long rows() {
     return rows;
   }
 

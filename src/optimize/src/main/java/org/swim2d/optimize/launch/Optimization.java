@@ -1,4 +1,4 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.launch;
 
 import java.io.PrintStream;
 import java.io.PrintWriter;
@@ -29,6 +29,7 @@ import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.progress.Progress;
 import org.swim2d.optimize.progress.ProgressListener;
+import org.swim2d.optimize.replay.Statistics;
 import org.swim2d.optimize.run.ExperimentSearch;
 import org.swim2d.optimize.run.FirstFeasible;
 import org.swim2d.optimize.run.RunDirectory;
@@ -55,7 +56,8 @@ import org.swim2d.search.SearchResult;
 import org.swim2d.search.SearchSettings;
 
 /**
- * One call of the optimize command: its character-experiment pairs ("jobs"), each checked completely before any
+ * One call of the optimizer, as an {@link OptimizationRequest} asks for it (the optimize command makes one from
+ * its words and options): its character-experiment pairs ("jobs"), each checked completely before any
  * file is written, then run at once, each into its own run folder, all on one {@link EvaluationPool} of
  * {@code --threads} workers (pairs, restarts and the candidates of each generation share it).
  *
@@ -65,29 +67,22 @@ import org.swim2d.search.SearchSettings;
  * restart of Commons), so a killed run resumes from where it was. Ctrl-C cancels every search through a
  * shutdown hook, which waits until the best-so-far is written: the same state a kill leaves, plus the summary.
  */
-final class Optimization {
+public final class Optimization {
   /** How long the shutdown hook waits for the best-so-far to be written. */
   private static final long WRITE_TIMEOUT_SECONDS = 120;
 
   /** Exit status of an interrupted run (128 + SIGINT). */
-  static final int INTERRUPTED = 130;
-
-  /**
-   * Sees every search after the run folder's journal (after each generation's checkpoint is handed to the
-   * writer). Nothing in the product sets it: a test's main sets it to pause a real process at a chosen generation
-   * and kill it there, a step count instead of a clock (InterruptResumeTest).
-   */
-  static volatile SearchListener watcher = SearchListener.NONE;
+  public static final int INTERRUPTED = 130;
 
   /** One pair to optimize and everything decided about it before it runs. */
-  record Job(CharacterSpec character, ExperimentSpec experiment, String characterFile, EpisodeSettings episode,
+  public record Job(CharacterSpec character, ExperimentSpec experiment, String characterFile, EpisodeSettings episode,
       SearchSettings search, Path folder, ResumePoint resume, List<GenerationStats> history, RunTimes before,
       boolean resumed, String runJsonDigest, FirstFeasible firstFeasible) {
-    String label() {
+    public String label() {
       return character.id() + " " + experiment.name();
     }
 
-    RunRecord record() {
+    public RunRecord record() {
       return new RunRecord(character, experiment, characterFile, episode, search);
     }
   }
@@ -95,43 +90,48 @@ final class Optimization {
   /** What a job produced. */
   record Outcome(Job job, SearchResult result, EpisodeResult best, RunTimes times, FirstFeasible firstFeasible) {}
 
-  private final OptimizeCommand command;
+  private final OptimizationRequest request;
   private final List<Job> jobs;
   private final int threads;
 
-  private Optimization(OptimizeCommand command, List<Job> jobs, int threads) {
-    this.command = command;
+  private Optimization(OptimizationRequest request, List<Job> jobs, int threads) {
+    this.request = request;
     this.jobs = jobs;
     this.threads = threads;
   }
 
   /** The jobs, as planned. */
-  List<Job> jobs() {
+  public List<Job> jobs() {
     return jobs;
   }
 
+  /** The run {@code r} asks for, planned and checked ({@link #resume} or {@link #plan}); nothing is written yet. */
+  public static Optimization of(OptimizationRequest r) {
+    return r.resume() != null ? resume(r) : plan(r);
+  }
+
   /** The jobs of {@code <character> [<experiment>...]}, validated; nothing is written yet. */
-  static Optimization plan(OptimizeCommand c) {
-    EpisodeSettings episode = c.fluid.settings();
-    int threads = c.threads();
+  public static Optimization plan(OptimizationRequest c) {
+    EpisodeSettings episode = c.given().episode();
+    int threads = c.threadCount();
     CharacterLibrary library = CharacterLibrary.locate();
-    List<Targets.Target> targets = Targets.parse(library, c.words, episode.legacy());
+    List<Targets.Target> targets = Targets.parse(library, c.targets(), episode.legacy());
     ZonedDateTime now = ZonedDateTime.now();
     Path runs = Paths.get("runs");
     List<Job> jobs = new ArrayList<>();
     List<Path> folders = new ArrayList<>();
     for (Targets.Target t : targets) {
-      SearchSettings s = PairSearch.make(t.character(), t.experiment(), c.search.values(), c.maxSeconds, threads);
+      SearchSettings s = PairSearch.make(t.character(), t.experiment(), c.given(), c.maxSeconds(), threads);
       String label = t.character().id() + " " + t.experiment().name();
-      EpisodeSettings own = c.fluid.settings(t.experiment()); // the experiment's own fluid, the options over it
+      EpisodeSettings own = c.given().episode(t.experiment()); // the experiment's own fluid, the options over it
       StartChecks.atLeastOneStep(t.experiment().seconds(), own, false, label);
-      PairSearch.checkStart(t.character(), t.experiment(), c.search.values(), s);
+      PairSearch.checkStart(t.character(), t.experiment(), c.given(), s);
       Path folder;
-      if (c.out == null) {
+      if (c.out() == null) {
         folder = RunDirectory.defaultFolder(runs, t.character().id(),
             t.experiment().isDefault() ? null : t.experiment().name(), now);
       } else {
-        folder = targets.size() == 1 ? c.out : c.out.resolve(t.runName());
+        folder = targets.size() == 1 ? c.out() : c.out().resolve(t.runName());
       }
       checkFreshFolder(folder);
       if (folders.contains(folder.toAbsolutePath().normalize())) {
@@ -145,13 +145,8 @@ final class Optimization {
   }
 
   /** The job of {@code --resume DIR}, rebuilt from DIR/run.json. */
-  static Optimization resume(OptimizeCommand c) {
-    if (!c.words.isEmpty() || c.search.values().any(Setting.Group.SEARCH) || c.maxSeconds != null
-        || c.out != null || c.fluid.any()) {
-      throw new InputException("--resume takes every setting from DIR/run.json; only --threads and --quiet may "
-          + "be given with it");
-    }
-    Path dir = c.resume;
+  public static Optimization resume(OptimizationRequest c) {
+    Path dir = c.resume();
     if (!Files.isDirectory(dir)) {
       throw new InputException(dir + ": not a folder (--resume takes a run folder)");
     }
@@ -174,7 +169,8 @@ final class Optimization {
       character = builtIn; // the run used the built-in file, which a characters/ here overrides: still the run's
     }
     ExperimentSpec experiment = character.experiment(subject.experiment());
-    SearchSettings s = c.threads == null ? info.settings() : info.settings().toBuilder().threads(c.threads()).build();
+    SearchSettings s = c.threads() == null ? info.settings()
+        : info.settings().toBuilder().threads(c.threadCount()).build();
     check(s, character.layout().size());
     List<RestartResult> completed = info.outcome().completedRestarts();
     List<SavedState> saved = RunDirectory.readSaved(dir, character.layout().size()).stream()
@@ -317,12 +313,19 @@ final class Optimization {
     }
   }
 
-  /** Runs every job; returns the exit status. */
-  int run() {
+  /** Runs every job, printing to {@code out} and the progress to {@code err}; returns the exit status. */
+  public int run(PrintWriter out, PrintStream err) {
+    return run(out, err, SearchListener.NONE);
+  }
+
+  /**
+   * Runs every job; {@code watcher} sees every search after the run folder's journal (after each generation's
+   * checkpoint is handed to the writer). Returns the exit status: 0, or {@link #INTERRUPTED}.
+   */
+  public int run(PrintWriter out, PrintStream err, SearchListener watcher) {
     // ImageIO's default disk cache registers a shutdown hook per stream, which throws once Ctrl-C has started
     // the shutdown; convergence.png is small, so render it in memory.
     javax.imageio.ImageIO.setUseCache(false);
-    PrintWriter out = command.out();
     List<Cancellation> cancellations = new ArrayList<>();
     for (int i = 0; i < jobs.size(); i++) {
       cancellations.add(new Cancellation());
@@ -338,7 +341,7 @@ final class Optimization {
     }, "swim-optimize-interrupt");
     Runtime.getRuntime().addShutdownHook(hook);
     try {
-      if (!command.quiet) {
+      if (!request.quiet()) {
         for (Job j : jobs) {
           out.println(header(j));
         }
@@ -346,7 +349,7 @@ final class Optimization {
       }
       List<Outcome> outcomes;
       try (EvaluationPool pool = new EvaluationPool(threads)) {
-        outcomes = runAll(cancellations, pool);
+        outcomes = runAll(cancellations, pool, err, watcher);
       }
       boolean interrupted = false;
       for (Outcome o : outcomes) {
@@ -365,9 +368,10 @@ final class Optimization {
     }
   }
 
-  private List<Outcome> runAll(List<Cancellation> cancellations, EvaluationPool pool) {
+  private List<Outcome> runAll(List<Cancellation> cancellations, EvaluationPool pool, PrintStream err,
+      SearchListener watcher) {
     if (jobs.size() == 1) {
-      return List.of(runJob(jobs.get(0), cancellations.get(0), pool));
+      return List.of(runJob(jobs.get(0), cancellations.get(0), pool, err, watcher));
     }
     // One thread per pair waits for its search; the work itself runs on the pool.
     AtomicInteger count = new AtomicInteger();
@@ -381,7 +385,7 @@ final class Optimization {
       for (int i = 0; i < jobs.size(); i++) {
         Job job = jobs.get(i);
         Cancellation cancel = cancellations.get(i);
-        futures.add(waiters.submit(() -> runJob(job, cancel, pool)));
+        futures.add(waiters.submit(() -> runJob(job, cancel, pool, err, watcher)));
       }
       List<Outcome> outcomes = new ArrayList<>();
       RuntimeException failure = null;
@@ -408,7 +412,8 @@ final class Optimization {
   }
 
   /** Runs one job into its run folder. */
-  private Outcome runJob(Job job, Cancellation cancel, EvaluationPool pool) {
+  private Outcome runJob(Job job, Cancellation cancel, EvaluationPool pool, PrintStream stderr,
+      SearchListener watcher) {
     Evaluator evaluator = new Evaluator(job.character(), job.experiment(), job.episode());
     Problem problem = ExperimentSearch.problem(evaluator);
     CmaesSearch search = ExperimentSearch.search(evaluator, job.search());
@@ -430,7 +435,7 @@ final class Optimization {
       SearchResult result;
       RunJournal journal = new RunJournal(dir, job.record(), evaluator, job.resume(), job.history(), job.before(),
           job.firstFeasible());
-      try (ProgressListener progress = progress(job, toRun)) {
+      try (ProgressListener progress = progress(job, toRun, stderr)) {
         result = search.run(problem, SearchListener.all(journal, progress, watcher), cancel, job.resume(), pool);
       } catch (RuntimeException e) {
         boolean recorded = journal.abort(e); // run.json: interrupted, not running, once this process has given up
@@ -449,9 +454,10 @@ final class Optimization {
 
   /**
    * A run stopped because a file could not be written (a full disk, a folder gone): one line saying so and how to
-   * go on, for {@link ErrorPolicy} to print (status 1, not an internal error); any other failure as it is.
+   * go on, for the command line's error policy to print (status 1, not an internal error); any other failure as
+   * it is.
    */
-  static RuntimeException stopped(RuntimeException e, Path folder, boolean recorded) {
+  public static RuntimeException stopped(RuntimeException e, Path folder, boolean recorded) {
     if (!(e instanceof UncheckedIOException io)) {
       return e;
     }
@@ -464,9 +470,9 @@ final class Optimization {
     return line;
   }
 
-  private ProgressListener progress(Job job, int restarts) {
-    Progress.Mode mode = Progress.mode(command.quiet);
-    PrintStream err = command.stderr();
+  private ProgressListener progress(Job job, int restarts, PrintStream stderr) {
+    Progress.Mode mode = Progress.mode(request.quiet());
+    PrintStream err = stderr;
     if (jobs.size() > 1 && mode != Progress.Mode.QUIET) {
       mode = Progress.Mode.PLAIN; // several bars at once would overwrite each other
       err = LinePrefixStream.wrap(err, "[" + job.character().runName(job.experiment()) + "] ");
@@ -495,7 +501,7 @@ final class Optimization {
     return String.format(Locale.ROOT, "%s%s: %d parameters, population %d, %d iterations, %s, seed %d%s, "
             + "%d thread%s, stop cost %s, legacy %s -> %s", j.resumed() ? "resuming " : "", j.label(), n,
         s.populationOf(0, n), s.iterations(), restarts, s.seed(),
-        !command.search.values().given(Setting.SEED) && !j.resumed() ? " (default)" : "", s.threads(), s.threads() == 1 ? "" : "s",
+        !request.given().given(Setting.SEED) && !j.resumed() ? " (default)" : "", s.threads(), s.threads() == 1 ? "" : "s",
         Numbers.brief(s.stopCost()), Legacy.format(j.episode().legacy()), j.folder())
         + (s.strategy() == SearchSettings.Strategy.HANSEN ? "" : ", strategy " + s.strategy().name().toLowerCase(Locale.ROOT))
         + (j.resumed() ? resumedFrom(j.resume()) : "");

@@ -1,4 +1,4 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.launch;
 
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -45,15 +45,9 @@ import org.swim2d.optimize.sweep.TaskState;
  * is left to it. The summary says what each task is: completed, failed, interrupted (resumable), not started
  * (the sweep was stopped first) or running in another process.
  */
-final class LocalSweep {
+public final class LocalSweep {
   /** How long the shutdown hook waits for the children to write their best so far. */
   private static final long STOP_SECONDS = 120;
-
-  /**
-   * The main class of each child JVM. Nothing in the product changes it: a test's main sets it so that children
-   * pause at a chosen generation (SweepTasksTest), a step count instead of a clock.
-   */
-  static volatile String childMain = SwimOptimize.class.getName();
 
   /** What became of one task this call was to run. */
   enum Fate {
@@ -73,20 +67,23 @@ final class LocalSweep {
   private final int cores;
   private final boolean rerunStale;
   private final PrintWriter out;
+  private final TaskCommands cli;
   private final Set<Process> running = ConcurrentHashMap.newKeySet();
   private final AtomicBoolean stopping = new AtomicBoolean();
   private final java.util.concurrent.CountDownLatch reported = new java.util.concurrent.CountDownLatch(1);
 
-  LocalSweep(SweepSpec sweep, Path specFile, Path dir, int cores, boolean rerunStale, PrintWriter out) {
+  public LocalSweep(SweepSpec sweep, Path specFile, Path dir, int cores, boolean rerunStale, PrintWriter out,
+      TaskCommands cli) {
     this.sweep = sweep;
     this.specFile = specFile.toAbsolutePath();
     this.dir = dir.toAbsolutePath();
     this.cores = cores;
     this.rerunStale = rerunStale;
     this.out = out;
+    this.cli = cli;
   }
 
-  int run() {
+  public int run() {
     Optional<FolderLock> lock;
     try {
       lock = FolderLock.tryTake(dir.resolve(SweepFolder.LOCK));
@@ -109,7 +106,7 @@ final class LocalSweep {
     int completed = 0;
     for (SweepTask t : sweep.tasks()) {
       Path folder = t.folder(dir);
-      TaskState state = TaskState.of(folder, SweepCommand.expected(t));
+      TaskState state = TaskState.of(folder, cli.expected().apply(t));
       switch (state.next()) {
         case NOTHING -> completed++;
         case LOCKED -> elsewhere.add(t);
@@ -214,7 +211,7 @@ final class LocalSweep {
       return Fate.NOT_STARTED;
     }
     List<String> cmd = new ArrayList<>(javaCommand());
-    cmd.addAll(List.of(childMain, "sweep", specFile.toString(), "--out", dir.toString(),
+    cmd.addAll(List.of(cli.childMain(), "sweep", specFile.toString(), "--out", dir.toString(),
         "--task", Integer.toString(t.id()), "--threads", Integer.toString(threads)));
     if (rerunStale) {
       cmd.add("--rerun-stale");
@@ -261,7 +258,7 @@ final class LocalSweep {
   }
 
   /** This JVM's java binary, classpath and settings, for a child that runs the same code. */
-  static List<String> javaCommand() {
+  public static List<String> javaCommand() {
     List<String> cmd = new ArrayList<>();
     cmd.add(Paths.get(System.getProperty("java.home"), "bin", "java").toString());
     for (String a : ManagementFactory.getRuntimeMXBean().getInputArguments()) {

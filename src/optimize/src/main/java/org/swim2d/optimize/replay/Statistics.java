@@ -1,6 +1,8 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.replay;
 
 import java.io.PrintWriter;
+import org.swim2d.control.PowerMeter;
+import org.swim2d.control.StrokeMetrics;
 import org.swim2d.control.cost.CostTerm;
 import org.swim2d.control.cost.Terms;
 import org.swim2d.control.measure.Constraint;
@@ -9,16 +11,14 @@ import org.swim2d.control.measure.Measures;
 import org.swim2d.control.measure.ObjectiveResult;
 import org.swim2d.control.measure.RequirementResult;
 import org.swim2d.control.measure.Side;
-import org.swim2d.control.PowerMeter;
-import org.swim2d.control.StrokeMetrics;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.io.Numbers;
 
 /** The statistics table that {@code evaluate} and the end of an optimization print. */
-final class Statistics {
+public final class Statistics {
   private Statistics() {}
 
-  static void print(PrintWriter out, EpisodeResult r, double seconds) {
+  public static void print(PrintWriter out, EpisodeResult r, double seconds) {
     line(out, "cost", Numbers.brief(r.cost()) + (r.blownUp() ? "  (" + blewUp(r, "") + ": penalty)" : ""));
     if (!r.blownUp() && r.tolerated() != null) {
       line(out, "blow-up", r.tolerated().id() + " seen, tolerated: an experiment of eq.-9 weights ends only on "
@@ -53,7 +53,7 @@ final class Statistics {
    * The stroke's power per kg and kinematics (docs/formats.md, "The stroke object"), as evaluate and
    * follow print them.
    */
-  static void stroke(PrintWriter out, StrokeMetrics s) {
+  public static void stroke(PrintWriter out, StrokeMetrics s) {
     line(out, "power", brief(s.meanPower()) + " W/kg mean, " + brief(s.peakPower()) + " W/kg peak over "
         + Numbers.brief(PowerMeter.PEAK_WINDOW) + " s (positive joint work per kg of " + brief(s.mass()) + " kg)");
     line(out, "stroke frequency", brief(s.frequency()) + " Hz (" + (Double.isNaN(s.gaitFrequency()) ? "the tail's"
@@ -75,7 +75,7 @@ final class Statistics {
    * "Blow-ups"), or "a blow-up (cap) tolerated" for one whose experiment ends only on the original's two;
    * empty otherwise.
    */
-  static String blewUp(EpisodeResult r, String prefix) {
+  public static String blewUp(EpisodeResult r, String prefix) {
     if (r.blownUp()) {
       return prefix + "the simulation blew up" + (r.blowUp() == null ? "" : " (" + r.blowUp().id() + ")");
     }

@@ -1,7 +1,6 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.launch;
 
 import java.nio.file.Files;
-import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
@@ -80,20 +79,5 @@ final class Targets {
       return true;
     }
     return library.contains(word);
-  }
-
-  /** A path given on the command line, checked to be a readable regular file. */
-  static Path existingFile(String what, String path) {
-    Path p = Paths.get(path);
-    if (Files.isDirectory(p)) {
-      throw new InputException(path + ": is a folder, not " + what);
-    }
-    if (!Files.exists(p)) {
-      throw new InputException(path + ": file not found");
-    }
-    if (!Files.isReadable(p)) {
-      throw new InputException(path + ": cannot read (permission denied)");
-    }
-    return p;
   }
 }

@@ -1,4 +1,4 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.launch;
 
 import java.io.ByteArrayOutputStream;
 import java.io.FileOutputStream;
@@ -41,9 +41,9 @@ import org.swim2d.optimize.sweep.TaskState;
  * (a shutdown hook waits for its last write); a reader that finds it "running" with the lock free knows that
  * attempt was killed.
  */
-final class TaskRun {
+public final class TaskRun {
   /** Exit status of a task another process is running (nothing done) or that is refused: bad input's. */
-  static final int REFUSED = 2;
+  public static final int REFUSED = 2;
 
   /** How long the shutdown hook waits for the attempt's last record (the optimizer's own hook waits as long). */
   private static final long FINISH_SECONDS = 130;
@@ -54,8 +54,9 @@ final class TaskRun {
    * Runs task {@code t} of the sweep folder {@code dir}; returns 0 (completed), 1 (failed), 130 (interrupted) or
    * {@link #REFUSED} (a run of other settings, files not the program's, or another process runs it).
    */
-  static int run(SweepTask t, Path dir, int threads, boolean rerunStale, RunMatch expected, PrintWriter out,
+  public static int run(SweepTask t, Path dir, int threads, boolean rerunStale, TaskCommands cli, PrintWriter out,
       PrintWriter err) {
+    RunMatch expected = cli.expected().apply(t);
     Path folder = t.folder(dir);
     String label = "task " + t.id() + " " + t.name();
     // Checked before the lock file is made (and again under the lock): a refused folder gets nothing, not even
@@ -121,7 +122,7 @@ final class TaskRun {
         }
         default -> { }
       }
-      return attempt(t, folder, state, threads, label, out, err);
+      return attempt(t, folder, state, threads, label, cli.entry(), out, err);
     } catch (IOException e) {
       throw new UncheckedIOException(folder + ": " + e.getMessage(), e);
     } finally {
@@ -162,8 +163,8 @@ final class TaskRun {
   }
 
   /** The attempt itself, under the task's lock: task.json running, the optimizer, the replay, task.json's end. */
-  private static int attempt(SweepTask t, Path folder, TaskState state, int threads, String label, PrintWriter out,
-      PrintWriter err) throws IOException {
+  private static int attempt(SweepTask t, Path folder, TaskState state, int threads, String label,
+      TaskCommands.Entry swimOptimize, PrintWriter out, PrintWriter err) throws IOException {
     RunDirectory.removeLeftoversOf(folder, List.of(TaskState.ATTEMPT, TaskState.EVAL));
     long start = System.nanoTime();
     TaskState.Attempt.of(t, "running", -1, "").write(folder);
@@ -196,7 +197,7 @@ final class TaskRun {
           }
           args.addAll(List.of("--threads", Integer.toString(threads), "--quiet"));
           log.println("== " + Instant.now() + " swim-optimize " + String.join(" ", args));
-          status = SwimOptimize.execute(log, logAndErrors, args.toArray(new String[0]));
+          status = swimOptimize.execute(log, logAndErrors, args.toArray(new String[0]));
         }
         if (status == 0) {
           List<String> args = new ArrayList<>(List.of("evaluate"));
@@ -204,7 +205,7 @@ final class TaskRun {
           log.println("== " + Instant.now() + " swim-optimize " + String.join(" ", args));
           ByteArrayOutputStream json = new ByteArrayOutputStream();
           try (PrintStream jsonOut = new PrintStream(json, true, StandardCharsets.UTF_8)) {
-            status = SwimOptimize.execute(jsonOut, logAndErrors, args.toArray(new String[0]));
+            status = swimOptimize.execute(jsonOut, logAndErrors, args.toArray(new String[0]));
           }
           if (status == 0) {
             AtomicFiles.writeBytes(folder.resolve(TaskState.EVAL), json.toByteArray());

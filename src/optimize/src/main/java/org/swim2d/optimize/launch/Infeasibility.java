@@ -1,4 +1,4 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.launch;
 
 import java.util.ArrayList;
 import java.util.Comparator;

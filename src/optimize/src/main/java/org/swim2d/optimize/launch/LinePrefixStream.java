@@ -1,4 +1,4 @@
-package org.swim2d.optimize.cli;
+package org.swim2d.optimize.launch;
 
 import java.io.IOException;
 import java.io.OutputStream;
