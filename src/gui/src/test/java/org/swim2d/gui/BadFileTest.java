@@ -25,7 +25,7 @@ class BadFileTest {
 
   private SwimApp tadpoleApp() {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
-    assertTrue(app.load(app.registry().forCharacter("tadpole", null)), app.lastError());
+    assertTrue(app.load(app.registry().forCharacter("tadpole", null)), app.statusLine().lastError());
     return app;
   }
 
@@ -34,20 +34,20 @@ class BadFileTest {
     SwimApp app = tadpoleApp();
     Scene before = app.scene();
     for (int k = 0; k < 30; k++) {
-      app.tick(1 / 60.0);
+      app.playback().tick(1 / 60.0);
     }
     long steps = app.simulation().episode().steps();
     Path bad = dir.resolve("tadpole_bad.csv");
     Files.writeString(bad, "0.1,\n0.2,\nnot-a-number,\n");
     assertFalse(app.openParameters(bad));
-    String message = app.lastError();
+    String message = app.statusLine().lastError();
     assertEquals(1, message.lines().count(), message);
     assertTrue(message.contains("tadpole_bad.csv"), message);
     assertTrue(message.contains(":3:"), "names the line: " + message);
     assertTrue(message.contains("not-a-number"), message);
     assertEquals(before, app.scene(), "the old scene stays");
     assertEquals(steps, app.simulation().episode().steps(), "and is not reset");
-    app.tick(1 / 60.0);
+    app.playback().tick(1 / 60.0);
     assertTrue(app.simulation().episode().steps() > steps, "and keeps running");
   }
 
@@ -70,11 +70,12 @@ class BadFileTest {
     Files.writeString(character, "{ \"id\": \"broken\", \"root\": \"head\",\n  \"bodies\": [ { \"name\": \"head\" ]\n}\n");
     SwimApp app = tadpoleApp();
     assertFalse(app.load(scene(character.toString(), null)));
-    String message = app.lastError();
+    String message = app.statusLine().lastError();
     assertEquals(1, message.lines().count(), message);
     assertTrue(message.contains("broken.json"), message);
     assertFalse(app.load(scene("noSuchCharacter", null)));
-    assertTrue(app.lastError().contains("unknown character 'noSuchCharacter'"), app.lastError());
+    String error = app.statusLine().lastError();
+    assertTrue(error.contains("unknown character 'noSuchCharacter'"), error);
     assertEquals("tadpole", app.simulation().scene().parts().get(0).spec().id());
   }
 

@@ -57,14 +57,14 @@ class HudCostTest {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
         new org.swim2d.gui.scene.ScenePart(character, experiment, file, null)),
-        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     long steps = Episode.stepsFor(json.get("seconds").asDouble(), app.simulation().episode().dt());
     for (long k = 0; k < steps - 1; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     assertNull(app.simulation().hud().atEnd(), "not frozen one step early");
-    app.stepOnce();
+    app.playback().stepOnce();
     HudState hud = app.simulation().hud();
     assertNotNull(hud.atEnd());
     assertTrue(hud.pristine());
@@ -77,7 +77,7 @@ class HudCostTest {
     assertEquals(json.get("energy").asDouble(), hud.swimmers().get(0).energy(), 0.0);
 
     // Stepping on keeps the frozen end result; touching the fluid marks the episode as changed.
-    app.stepOnce();
+    app.playback().stepOnce();
     assertEquals(expected, app.simulation().hud().atEnd().cost(), 0.0);
     app.setFluid(app.fluid().withDensity(1.2));
     assertFalse(app.simulation().hud().pristine());
@@ -102,13 +102,13 @@ class HudCostTest {
       assertEquals(0, cli.status(), cli.err());
       double expected = new ObjectMapper().readTree(cli.out()).get("cost").asDouble();
       SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
-      assertTrue(app.openParameters(file), app.lastError());
+      assertTrue(app.openParameters(file), app.statusLine().lastError());
       assertEquals(1.3, app.fluid().density(), 0.0, file.toString());
       assertEquals(0.9, app.fluid().dragCoefficient(), 0.0);
       assertEquals(org.swim2d.control.base.Legacy.parse("pd-sign,energy-sum"), app.settings().legacy());
-      app.setPaused(true);
+      app.playback().setPaused(true);
       for (int k = 0; k < 600; k++) {
-        app.stepOnce();
+        app.playback().stepOnce();
       }
       HudState hud = app.simulation().hud();
       assertTrue(hud.pristine(), file.toString());
@@ -125,13 +125,13 @@ class HudCostTest {
     assertEquals(0, cli.status(), cli.err());
     double expected = new ObjectMapper().readTree(cli.out()).get("cost").asDouble();
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
-    assertTrue(app.openParameters(file), app.lastError());
-    app.setPaused(true);
-    app.stepOnce();
+    assertTrue(app.openParameters(file), app.statusLine().lastError());
+    app.playback().setPaused(true);
+    app.playback().stepOnce();
     app.setLegacy(java.util.Set.of(org.swim2d.control.base.Legacy.PD_SIGN));
     assertEquals(0, app.simulation().episode().steps(), "a legacy change starts the episode again");
     for (int k = 0; k < 600; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     assertEquals(expected, app.simulation().hud().atEnd().cost(), 0.0);
     TestFiles.Run corrected = TestFiles.swimOptimize("evaluate", "tadpole", file.toString(), "--json");
@@ -144,10 +144,10 @@ class HudCostTest {
   void eachPaddleOfTheFigure5SceneShowsItsOwnExperimentsCost() throws Exception {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     var scene = app.scenes().stream().filter(s -> s.name().equals("paddle_speed")).findFirst().orElseThrow();
-    assertTrue(app.load(scene), app.lastError());
-    app.setPaused(true);
+    assertTrue(app.load(scene), app.statusLine().lastError());
+    app.playback().setPaused(true);
     for (int k = 0; k < 600; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     var swimmers = app.simulation().hud().swimmers();
     assertEquals(3, swimmers.size());
@@ -170,24 +170,24 @@ class HudCostTest {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
         new org.swim2d.gui.scene.ScenePart("humanCrawlSwim", "default", crawl, null)),
-        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     for (int k = 0; k < 180; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     assertEquals(0.0, app.simulation().hud().swimmers().get(0).deepGait(), 0.0, "water: the surface stroke");
     app.setFluid(app.fluid().withDensity(0.88));
     app.reset();
     for (int k = 0; k < 180; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     assertEquals(1.0, app.simulation().hud().swimmers().get(0).deepGait(), 0.0, "sunk after 3 s: the deep gait");
 
     Path tadpole = TestFiles.root().resolve("params/tadpole.csv");
     assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
         new org.swim2d.gui.scene.ScenePart("tadpole", "default", tadpole, null)),
-        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
-    app.stepOnce();
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().stepOnce();
     assertTrue(Double.isNaN(app.simulation().hud().swimmers().get(0).deepGait()), "no deep gait");
   }
 
@@ -214,11 +214,11 @@ class HudCostTest {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
         new org.swim2d.gui.scene.ScenePart(character.toString(), "default", file, null)),
-        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.statusLine().lastError());
     assertEquals(2, app.fluid().dragExponent(), 0.0, "the experiment's own fluid");
-    app.setPaused(true);
+    app.playback().setPaused(true);
     for (int k = 0; k < 600; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     HudState hud = app.simulation().hud();
     assertTrue(hud.pristine());
@@ -246,10 +246,10 @@ class HudCostTest {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
         new org.swim2d.gui.scene.ScenePart("eelCourse", "default", file, null)),
-        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     for (int k = 0; k < 30; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     HudState hud = app.simulation().hud();
     assertTrue(hud.blownUp());
@@ -274,14 +274,14 @@ class HudCostTest {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(org.swim2d.gui.scene.Scene.of("t", "Opened", java.util.List.of(
         new org.swim2d.gui.scene.ScenePart("fishGaitCourse", "default", file, null)),
-        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        org.swim2d.gui.scene.CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     long steps = expected.get("steps").asLong();
     for (long k = 0; k < steps - 1; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     assertNull(app.simulation().hud().atEnd(), "not frozen before the last waypoint");
-    app.stepOnce();
+    app.playback().stepOnce();
     HudState hud = app.simulation().hud();
     assertTrue(hud.pristine(), "the course's own path and gains: the evaluator's episode");
     assertNotNull(hud.atEnd(), "frozen at the last waypoint");
@@ -296,7 +296,7 @@ class HudCostTest {
     }
     assertEquals(expected.get("stroke").get("strouhal").asDouble(), hud.swimmers().get(0).stroke().strouhal(), 0.0);
     // Another path is not the evaluator's episode.
-    assertTrue(app.loadPath(TestFiles.root().resolve("paths/zig.json")), app.lastError());
+    assertTrue(app.steering().loadPath(TestFiles.root().resolve("paths/zig.json")), app.statusLine().lastError());
     assertFalse(app.simulation().hud().pristine());
   }
 }

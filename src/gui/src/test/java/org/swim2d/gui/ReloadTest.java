@@ -50,11 +50,11 @@ class ReloadTest {
         "\"id\": \"pond\"");
     Files.writeString(pond, fish);
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
-    assertTrue(app.load(scene(pond, null)), app.lastError());
+    assertTrue(app.load(scene(pond, null)), app.statusLine().lastError());
     assertFalse(app.checkFiles(), "nothing changed yet");
     assertEquals(1.0, headDensity(app));
-    app.camera().pan(40, 0);
-    double cameraX = app.camera().centerX();
+    app.display().camera().pan(40, 0);
+    double cameraX = app.display().camera().centerX();
 
     // Edited in an editor: the head is denser now.
     Files.writeString(pond, fish.replace("\"density\": 1.0,", "\"density\": 1.3,"));
@@ -64,9 +64,9 @@ class ReloadTest {
     assertNotSame(before, app.simulation(), "the scene was rebuilt");
     assertEquals(1.3, headDensity(app));
     assertEquals(0, app.simulation().episode().steps(), "from t = 0");
-    assertEquals(cameraX, app.camera().centerX(), 0, "the camera stays");
+    assertEquals(cameraX, app.display().camera().centerX(), 0, "the camera stays");
     for (int k = 0; k < 20; k++) {
-      app.tick(1 / 60.0);
+      app.playback().tick(1 / 60.0);
     }
     long steps = app.simulation().episode().steps();
 
@@ -77,10 +77,10 @@ class ReloadTest {
     String error = app.fileError();
     assertTrue(error != null && error.startsWith("pond.json:") && error.contains("invalid JSON"), error);
     assertEquals(1, error.lines().count());
-    assertEquals(error, app.overlay(true).fileError(), "shown over the scene");
+    assertEquals(error, app.display().overlay(true).fileError(), "shown over the scene");
     assertSame(good, app.simulation(), "the last good scene stays");
     assertEquals(steps, app.simulation().episode().steps(), "and is not reset");
-    app.tick(1 / 60.0);
+    app.playback().tick(1 / 60.0);
     assertTrue(app.simulation().episode().steps() > steps, "and keeps running");
     assertFalse(app.checkFiles(), "the same broken file is reported once");
 
@@ -94,7 +94,7 @@ class ReloadTest {
     Files.writeString(pond, fish.replace("\"density\": 1.0,", "\"density\": 1.2,"));
     assertTrue(app.checkFiles());
     assertNull(app.fileError());
-    assertNull(app.overlay(true).fileError());
+    assertNull(app.display().overlay(true).fileError());
     assertEquals(1.2, headDensity(app));
   }
 
@@ -107,7 +107,7 @@ class ReloadTest {
     Files.writeString(derived, "{\"id\": \"d\", \"base\": \"b.json\", \"morphology\": {\"bodies\": {\"tail4\": "
         + "{\"length\": {\"bounds\": [0.1, 2]}}}}}");
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
-    assertTrue(app.load(scene(derived, null)), app.lastError());
+    assertTrue(app.load(scene(derived, null)), app.statusLine().lastError());
     Files.writeString(base, tadpole.replace("\"box\": [0.5, 0.25]", "\"box\": [0.6, 0.25]"));
     assertTrue(app.checkFiles());
     assertNull(app.fileError());
@@ -124,7 +124,7 @@ class ReloadTest {
     Path params = dir.resolve("long.csv");
     ParameterFile.write(params, c.layout(), x, Map.of("character", "tadpoleBody"));
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
-    assertTrue(app.load(app.registry().forFile(params, "tadpole", "default")), app.lastError());
+    assertTrue(app.load(app.registry().forFile(params, "tadpole", "default")), app.statusLine().lastError());
     Swimmer s = app.simulation().episode().swimmer();
     BodyPlan plan = c.bodyPlan(x);
     assertEquals(plan.area(), s.plan().area(), 0);
@@ -139,8 +139,9 @@ class ReloadTest {
     ParameterFile.write(bad, c.layout(), x, Map.of("character", "tadpoleBody"));
     int line = Files.readAllLines(bad).indexOf("31,body.tail4.width,8.0") + 1;
     assertFalse(app.openParameters(bad));
-    assertTrue(app.lastError().startsWith(bad + ":" + line + ": body.tail4.width: "), app.lastError());
-    assertEquals(1, app.lastError().lines().count());
+    String error = app.statusLine().lastError();
+    assertTrue(error.startsWith(bad + ":" + line + ": body.tail4.width: "), error);
+    assertEquals(1, app.statusLine().lastError().lines().count());
     assertSame(s, app.simulation().episode().swimmer(), "the old scene stays");
   }
 }

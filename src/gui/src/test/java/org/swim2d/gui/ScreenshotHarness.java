@@ -38,22 +38,22 @@ public final class ScreenshotHarness {
       }
       for (String d : opts.getOrDefault("draw", "").split(",")) {
         switch (d) {
-          case "drag" -> app.draw().dragVectors = true;
-          case "submerged" -> app.draw().submerged = true;
-          case "buoyancy" -> app.draw().buoyancy = true;
-          case "stats" -> app.draw().stats = true;
-          case "help" -> app.draw().help = true;
-          case "nojoints" -> app.draw().joints = false;
+          case "drag" -> app.display().draw().dragVectors = true;
+          case "submerged" -> app.display().draw().submerged = true;
+          case "buoyancy" -> app.display().draw().buoyancy = true;
+          case "stats" -> app.display().draw().stats = true;
+          case "help" -> app.display().draw().help = true;
+          case "nojoints" -> app.display().draw().joints = false;
           default -> { }
         }
       }
-      app.drawingChanged();
-      app.setPaused(true);
+      app.display().drawingChanged();
+      app.playback().setPaused(true);
     });
     int steps = Integer.parseInt(opts.getOrDefault("steps", "120"));
     SwingUtilities.invokeAndWait(() -> {
       for (int k = 0; k < steps; k++) {
-        f[0].app().stepOnce();
+        f[0].app().playback().stepOnce();
       }
     });
     if (opts.containsKey("edit")) {
@@ -64,14 +64,14 @@ public final class ScreenshotHarness {
     }
     if (opts.containsKey("optimize")) {
       SwingUtilities.invokeAndWait(() -> {
-        f[0].app().setPaused(false);
+        f[0].app().playback().setPaused(false);
         f[0].optimizePanel().start();
         f[0].start();
       });
       Thread.sleep((long) (1000 * Double.parseDouble(opts.get("optimize"))));
     }
     if (opts.containsKey("running")) {
-      SwingUtilities.invokeAndWait(() -> f[0].app().setPaused(false));
+      SwingUtilities.invokeAndWait(() -> f[0].app().playback().setPaused(false));
     }
     Robot robot = new Robot();
     robot.waitForIdle();

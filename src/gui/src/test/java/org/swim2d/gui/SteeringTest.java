@@ -43,8 +43,8 @@ class SteeringTest {
   private static SwimApp minnow() {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(Scene.of("minnow", "Opened", List.of(new ScenePart(resource("minnow.json").toString(),
-        "default", resource("minnow_course.csv"), null)), CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        "default", resource("minnow_course.csv"), null)), CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     return app;
   }
 
@@ -55,12 +55,12 @@ class SteeringTest {
     assertEquals(0, cli.status(), cli.err());
     JsonNode json = new ObjectMapper().readTree(cli.out());
     SwimApp app = minnow();
-    app.stepOnce();
-    assertTrue(app.loadPath(course()), app.lastError());
+    app.playback().stepOnce();
+    assertTrue(app.steering().loadPath(course()), app.statusLine().lastError());
     assertEquals(0, app.simulation().episode().steps(), "loading a path starts the episode again");
     long steps = json.get("steps").asLong();
     for (long k = 0; k < steps; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     SteeringHud hud = app.simulation().hud().steering();
     assertNotNull(hud);
@@ -73,12 +73,12 @@ class SteeringTest {
     Swimmer s = app.simulation().episode().swimmer();
     assertEquals(json.get("final_x").asDouble(), s.root().getPosition().x - s.startX(), 0.0);
     // The path stays through a reset and is drawn: reached circles green, the path orange.
-    BufferedImage frame = app.frame(false);
+    BufferedImage frame = app.display().frame(false);
     assertTrue(count(frame, Palette.PATH) > 0 || count(frame, Palette.GOOD) > 0, "the path is drawn");
     app.reset();
     assertNotNull(app.simulation().follower(), "the path is followed again after a reset");
     assertEquals(0, app.simulation().follower().reached());
-    app.stopSteering();
+    app.steering().stopSteering();
     assertNull(app.simulation().follower());
     assertNull(app.simulation().hud().steering());
   }
@@ -88,19 +88,19 @@ class SteeringTest {
     SwimApp app = minnow();
     Swimmer s = app.simulation().episode().swimmer();
     Vec2 target = new Vec2((float) (s.startX() + 2), (float) (s.surface() - 1));
-    assertTrue(app.steerTo(target));
+    assertTrue(app.steering().steerTo(target));
     assertTrue(app.simulation().targeting());
     SteeringHud start = app.simulation().hud().steering();
     assertEquals(Math.hypot(2, 1), start.distance(), 0.05);
     int steps = 0;
     while (!app.simulation().follower().done() && steps < 1200) {
-      app.stepOnce();
+      app.playback().stepOnce();
       steps++;
     }
     assertTrue(app.simulation().follower().done(), "reached within 20 s");
     assertTrue(app.simulation().hud().steering().distance() <= 0.5);
     // A drag moves the target: not reached any more, the leg starts where the swimmer is.
-    assertTrue(app.steerTo(new Vec2((float) (s.startX() - 1), (float) (s.surface() - 0.5))));
+    assertTrue(app.steering().steerTo(new Vec2((float) (s.startX() - 1), (float) (s.surface() - 0.5))));
     assertFalse(app.simulation().follower().done());
     assertEquals(s.root().getPosition().x - s.startX(), app.simulation().follower().legStartX(), 1e-6);
     assertFalse(app.simulation().hud().pristine(), "a steered episode is not the evaluator's");
@@ -110,12 +110,12 @@ class SteeringTest {
   void theDrawnTargetIsTheOneSteeredToAndAClickInTheAirDoesNothing() {
     SwimApp app = minnow();
     Swimmer s = app.simulation().episode().swimmer();
-    assertTrue(app.steerTo(new Vec2((float) (s.startX() + 2), (float) (s.surface() - 1))));
+    assertTrue(app.steering().steerTo(new Vec2((float) (s.startX() + 2), (float) (s.surface() - 1))));
     for (int k = 0; k < 30; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     // A second click (or a drag) moves the target: the path drawn and the HUD's distance are the new target's.
-    assertTrue(app.steerTo(new Vec2((float) (s.startX() - 3), (float) (s.surface() - 2))));
+    assertTrue(app.steering().steerTo(new Vec2((float) (s.startX() - 3), (float) (s.surface() - 2))));
     var t = app.simulation().tracker();
     assertEquals(-3, t.path().get(0).x(), 1e-6, "the drawn waypoint is the one steered to");
     assertEquals(2, t.path().get(0).depth(), 1e-6);
@@ -123,15 +123,15 @@ class SteeringTest {
     double dx = s.root().getPosition().x - s.startX() + 3;
     double dd = s.surface() - s.root().getPosition().y - 2;
     assertEquals(Math.hypot(dx, dd), app.simulation().hud().steering().distance(), 1e-6);
-    BufferedImage before = app.frame(false);
+    BufferedImage before = app.display().frame(false);
     // A click above the water sets nothing: the target stays where it was, nothing else changes.
-    assertFalse(app.steerTo(new Vec2((float) (s.startX() + 1), (float) (s.surface() + 1.5))));
+    assertFalse(app.steering().steerTo(new Vec2((float) (s.startX() + 1), (float) (s.surface() + 1.5))));
     assertEquals(-3, app.simulation().tracker().path().get(0).x(), 1e-6);
-    assertNull(app.status());
-    assertTrue(java.util.Arrays.equals(pixels(before), pixels(app.frame(false))), "the frame is the same");
+    assertNull(app.statusLine().text());
+    assertTrue(java.util.Arrays.equals(pixels(before), pixels(app.display().frame(false))), "the frame is the same");
     // Nor does it drop a loaded path.
-    assertTrue(app.loadPath(course()), app.lastError());
-    assertFalse(app.steerTo(new Vec2((float) s.startX(), (float) (s.surface() + 2))));
+    assertTrue(app.steering().loadPath(course()), app.statusLine().lastError());
+    assertFalse(app.steering().steerTo(new Vec2((float) s.startX(), (float) (s.surface() + 2))));
     assertEquals("course", app.simulation().tracker().path().name());
   }
 
@@ -140,22 +140,23 @@ class SteeringTest {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(Scene.of("minnowCourse", "Opened", List.of(new ScenePart(
         resource("minnowCourse.json").toString(), "default", resource("minnow_course.csv"), null)),
-        CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     assertEquals(List.of("waypoint1", "waypoint2"), app.simulation().hud().goals().names(), "dive.json's two");
     for (int k = 0; k < 600; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
     }
-    app.camera().followX(app.camera().centerX() + 40); // looking elsewhere, paused
-    assertTrue(app.paused());
-    assertTrue(app.loadPath(TestFiles.root().resolve("paths/zig.json")), app.lastError());
+    app.display().camera().followX(app.display().camera().centerX() + 40); // looking elsewhere, paused
+    assertTrue(app.playback().paused());
+    assertTrue(app.steering().loadPath(TestFiles.root().resolve("paths/zig.json")), app.statusLine().lastError());
     Swimmer s = app.simulation().episode().swimmer();
-    assertEquals(s.root().getPosition().x, app.camera().centerX(), 1e-3, "the camera is at the swimmer at once");
+    assertEquals(s.root().getPosition().x, app.display().camera().centerX(), 1e-3,
+        "the camera is at the swimmer at once");
     var goals = app.simulation().hud().goals();
     assertEquals(List.of("waypoint1", "waypoint2", "waypoint3"), goals.names(), "zig's three, not dive's two");
     int steps = 0;
     while (!app.simulation().tracker().done() && steps < 90 * 60) {
-      app.stepOnce();
+      app.playback().stepOnce();
       steps++;
     }
     assertTrue(app.simulation().tracker().done(), "the minnow swims zig");
@@ -172,17 +173,17 @@ class SteeringTest {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(Scene.of("tadpoleGaitManoeuvres", "Opened", List.of(new ScenePart(
         "tadpoleGaitManoeuvres", "default", TestFiles.root().resolve("params/tadpoleGaitManoeuvres_cruise.csv"),
-        null)), CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        null)), CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     Path cruise = TestFiles.root().resolve("params/tadpoleGaitManoeuvres_cruise.csv");
-    assertFalse(app.loadStrokes(cruise), "no path to follow yet");
-    assertTrue(app.lastError().startsWith("load a path first"), app.lastError());
-    assertTrue(app.loadPath(TestFiles.root().resolve("paths/level.json")), app.lastError());
-    assertTrue(app.loadStrokes(cruise), app.lastError());
+    assertFalse(app.steering().loadStrokes(cruise), "no path to follow yet");
+    assertTrue(app.statusLine().lastError().startsWith("load a path first"), app.statusLine().lastError());
+    assertTrue(app.steering().loadPath(TestFiles.root().resolve("paths/level.json")), app.statusLine().lastError());
+    assertTrue(app.steering().loadStrokes(cruise), app.statusLine().lastError());
     assertEquals("cruise", app.simulation().hud().steering().stroke(), "the path starts level: cruise");
     java.util.Set<String> seen = new java.util.HashSet<>();
     for (int k = 0; k < 20 * 60; k++) {
-      app.stepOnce();
+      app.playback().stepOnce();
       seen.add(app.simulation().hud().steering().stroke());
     }
     assertTrue(seen.size() >= 2, "the strokes switch: " + seen);
@@ -190,9 +191,9 @@ class SteeringTest {
     app.reset();
     assertNotNull(app.simulation().tracker(), "switched again after a reset");
     assertEquals("cruise", app.simulation().hud().steering().stroke());
-    assertFalse(app.loadStrokes(TestFiles.root().resolve("params/tadpoleGaitCourse.csv")));
-    assertTrue(app.lastError().contains("_cruise.csv"), app.lastError());
-    app.stopSteering();
+    assertFalse(app.steering().loadStrokes(TestFiles.root().resolve("params/tadpoleGaitCourse.csv")));
+    assertTrue(app.statusLine().lastError().contains("_cruise.csv"), app.statusLine().lastError());
+    app.steering().stopSteering();
     assertNull(app.simulation().tracker());
   }
 
@@ -204,10 +205,10 @@ class SteeringTest {
   void aCharacterWithoutBalanceCannotBeSteered() {
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(Scene.of("tadpole", "Opened", List.of(new ScenePart("tadpole", "default",
-        TestFiles.root().resolve("params/tadpole.csv"), null)), CameraHint.DEFAULT)), app.lastError());
-    assertFalse(app.steerTo(new Vec2(2, 9)));
-    assertTrue(app.status().contains("no balance layer"), app.status());
-    assertFalse(app.loadPath(course()));
+        TestFiles.root().resolve("params/tadpole.csv"), null)), CameraHint.DEFAULT)), app.statusLine().lastError());
+    assertFalse(app.steering().steerTo(new Vec2(2, 9)));
+    assertTrue(app.statusLine().text().contains("no balance layer"), app.statusLine().text());
+    assertFalse(app.steering().loadPath(course()));
     assertNull(app.simulation().follower());
   }
 
@@ -216,10 +217,10 @@ class SteeringTest {
     SwimApp app = minnow();
     Path bad = dir.resolve("bad.json");
     Files.writeString(bad, "{\"waypoints\": [{\"x\": 1, \"depth\": 1, \"radius\": -2}]}");
-    assertFalse(app.loadPath(bad));
-    assertEquals("bad.json: waypoints[0].radius: must be > 0, was -2.0", app.lastError());
+    assertFalse(app.steering().loadPath(bad));
+    assertEquals("bad.json: waypoints[0].radius: must be > 0, was -2.0", app.statusLine().lastError());
     assertNull(app.simulation().follower());
-    app.stepOnce();
+    app.playback().stepOnce();
     assertEquals(1, app.simulation().episode().steps());
   }
 

@@ -144,18 +144,18 @@ class UnitsTest {
   void windowRecordingWritesIntoANewFolderAndStopsOnPause() throws Exception {
     var app = new org.swim2d.gui.ui.SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(app.registry().forCharacter("tadpole", null)));
-    app.camera().setViewport(160, 100);
+    app.display().camera().setViewport(160, 100);
     Path folder = dir.resolve("rec/a/b");
-    assertTrue(app.startRecording(folder));
+    assertTrue(app.recording().start(folder));
     for (int k = 0; k < 6; k++) {
-      app.tick(1 / 60.0);
+      app.playback().tick(1 / 60.0);
     }
-    app.setPaused(true);
-    assertTrue(!app.recording(), "pausing stops the recording, as in the original");
+    app.playback().setPaused(true);
+    assertTrue(!app.recording().active(), "pausing stops the recording, as in the original");
     try (var files = Files.list(folder)) {
       assertEquals(6, files.filter(f -> f.toString().endsWith(".png")).count());
     }
     assertTrue(Files.size(folder.resolve("tadpole.gif")) > 0);
-    assertTrue(app.status().startsWith("recorded 6 frames"), app.status());
+    assertTrue(app.statusLine().text().startsWith("recorded 6 frames"), app.statusLine().text());
   }
 }

@@ -45,15 +45,15 @@ class WindowTest {
       frame = SwimGui.open("tadpole");
       frame.setBounds(0, 0, 1280, 860);
       frame.validate();
-      frame.app().setPaused(true);
+      frame.app().playback().setPaused(true);
     });
     Robot robot = new Robot();
     robot.waitForIdle();
     SwingUtilities.invokeAndWait(() -> {
       for (int k = 0; k < 90; k++) {
-        frame.app().stepOnce();
+        frame.app().playback().stepOnce();
       }
-      frame.app().draw().dragVectors = true;
+      frame.app().display().draw().dragVectors = true;
       frame.view().paintImmediately(0, 0, frame.view().getWidth(), frame.view().getHeight());
     });
     robot.waitForIdle();
@@ -89,7 +89,7 @@ class WindowTest {
       frame = SwimGui.open("paddle");
       frame.setBounds(0, 0, 1280, 860);
       frame.validate();
-      frame.app().setPaused(true);
+      frame.app().playback().setPaused(true);
       frame.useClock(clock::get);
       frame.start();
     });
@@ -105,7 +105,7 @@ class WindowTest {
     robot.waitForIdle();
     type(robot, KeyEvent.VK_P);
     robot.waitForIdle();
-    assertTrue(!app.paused(), "P resumes");
+    assertTrue(!app.playback().paused(), "P resumes");
     assertEquals(0, app.simulation().episode().steps(), "no time has passed");
     for (int k = 0; k < 5; k++) { // five frames of 0.1 s (the most one frame counts): 6 steps each at 60 Hz
       clock.addAndGet(100_000_000L);
@@ -114,7 +114,7 @@ class WindowTest {
     assertEquals(30, app.simulation().episode().steps(), "P resumed real-time playback");
     type(robot, KeyEvent.VK_P);
     robot.waitForIdle();
-    assertTrue(app.paused());
+    assertTrue(app.playback().paused());
     long steps = app.simulation().episode().steps();
     type(robot, KeyEvent.VK_S);
     robot.waitForIdle();
@@ -124,8 +124,8 @@ class WindowTest {
     assertEquals(1, app.simulation().interaction().bombs().size(), "space launches a bomb");
     // Left-drag on the deck grabs it with a mouse joint.
     var deck = app.simulation().episode().swimmer().root().getPosition();
-    int sx = at.x + (int) Math.round(app.camera().screenX(deck.x));
-    int sy = at.y + (int) Math.round(app.camera().screenY(deck.y));
+    int sx = at.x + (int) Math.round(app.display().camera().screenX(deck.x));
+    int sy = at.y + (int) Math.round(app.display().camera().screenY(deck.y));
     robot.mouseMove(sx, sy);
     robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
     robot.mouseMove(sx, sy - 60);
@@ -134,10 +134,10 @@ class WindowTest {
     robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
     robot.waitForIdle();
     assertTrue(app.simulation().interaction().grabbed() == null);
-    double scale = app.camera().scale();
+    double scale = app.display().camera().scale();
     robot.mouseWheel(-1);
     robot.waitForIdle();
-    assertEquals(scale * 1.05, app.camera().scale(), 1e-6, "wheel zooms");
+    assertEquals(scale * 1.05, app.display().camera().scale(), 1e-6, "wheel zooms");
     String before = app.scene().name();
     type(robot, KeyEvent.VK_CLOSE_BRACKET);
     robot.waitForIdle();
@@ -147,7 +147,7 @@ class WindowTest {
     assertEquals(before, app.scene().name(), "[ comes back");
     type(robot, KeyEvent.VK_H);
     robot.waitForIdle();
-    assertTrue(app.draw().help, "H shows the help overlay");
+    assertTrue(app.display().draw().help, "H shows the help overlay");
     BufferedImage shot = robot.createScreenCapture(frame.getBounds());
     Files.createDirectories(Paths.get("target", "screenshots"));
     ImageIO.write(shot, "png", Paths.get("target", "screenshots", "window-keys.png").toFile());

@@ -3,7 +3,7 @@ package org.swim2d.report;
 import java.io.IOException;
 import java.util.List;
 import java.util.Locale;
-import org.swim2d.optimize.run.RunDirectory;
+import org.swim2d.optimize.run.RunJson;
 
 /**
  * The benchmark table of scripts/tadpole-highiters.sh: every run of the sweep folder's groups, seed by seed, with
@@ -30,7 +30,7 @@ public final class GoalTable {
       for (SeedRun r : g.runs()) {
         Evaluation e = r.evaluation();
         boolean hit = Math.abs(e.finalX() - x) <= within;
-        double seconds = RunDirectory.readRunInfo(r.dir()).times().wallSeconds();
+        double seconds = RunJson.read(r.dir()).times().wallSeconds();
         hits += hit ? 1 : 0;
         total++;
         wall += seconds;

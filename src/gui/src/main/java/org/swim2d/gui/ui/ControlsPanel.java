@@ -170,10 +170,10 @@ public final class ControlsPanel extends JPanel {
   private Section simulationSection() {
     Section s = new Section("Simulation");
     pause.setToolTipText("Pause or resume (P); pausing stops a recording");
-    pause.addActionListener(e -> app.togglePause());
+    pause.addActionListener(e -> app.playback().togglePause());
     JButton step = new JButton("Step");
     step.setToolTipText("Pause and advance one step (S)");
-    step.addActionListener(e -> app.stepOnce());
+    step.addActionListener(e -> app.playback().stepOnce());
     JButton reset = new JButton("Reset");
     reset.setToolTipText("Re-read the scene's files and start again at t = 0 (R)");
     reset.addActionListener(e -> app.reset());
@@ -193,7 +193,7 @@ public final class ControlsPanel extends JPanel {
     speed.setToolTipText("Playback speed, times real time (, and .): only how many steps are shown per frame");
     speed.addActionListener(e -> {
       if (!syncing) {
-        app.setSpeed(PlaybackClock.SPEEDS[speed.getSelectedIndex()]);
+        app.playback().setSpeed(PlaybackClock.SPEEDS[speed.getSelectedIndex()]);
       }
     });
     record.setToolTipText("Record PNG frames and an animated GIF into a folder you choose (created if missing)");
@@ -213,10 +213,10 @@ public final class ControlsPanel extends JPanel {
     continuous.addActionListener(e -> pushWorld());
     s.row(warm, continuous);
     follow.setToolTipText("Keep the character in the middle of the view (F); dragging the view turns it off");
-    follow.addActionListener(e -> app.setFollow(follow.isSelected()));
+    follow.addActionListener(e -> app.playback().setFollow(follow.isSelected()));
     s.add(follow, null);
     loop.setToolTipText("Start the episode again when it reaches the experiment's length");
-    loop.addActionListener(e -> app.setLoop(loop.isSelected()));
+    loop.addActionListener(e -> app.playback().setLoop(loop.isSelected()));
     s.add(loop, null);
     s.add(new JLabel("Legacy: the original's defects (restarts the episode)"), null);
     JCheckBox[] row = new JCheckBox[2];
@@ -265,7 +265,7 @@ public final class ControlsPanel extends JPanel {
 
   private Section drawingSection() {
     Section s = new Section("Drawing");
-    DrawOptions d = app.draw();
+    DrawOptions d = app.display().draw();
     JPanel grid = new JPanel(new java.awt.GridLayout(0, 2));
     check(grid, "Water", () -> d.water, v -> d.water = v, "The fluid below the surface");
     check(grid, "Bodies", () -> d.bodies, v -> d.bodies = v, "Each character's bodies in its colour");
@@ -287,7 +287,7 @@ public final class ControlsPanel extends JPanel {
     help.setFocusable(false);
     help.addActionListener(e -> {
       d.help = help.isSelected();
-      app.drawingChanged();
+      app.display().drawingChanged();
     });
     grid.add(help);
     s.add(grid, null);
@@ -316,9 +316,9 @@ public final class ControlsPanel extends JPanel {
   }
 
   private void toggleRecording() {
-    if (app.recording()) {
-      app.stopRecording();
-      app.setPaused(true);
+    if (app.recording().active()) {
+      app.recording().stop();
+      app.playback().setPaused(true);
       return;
     }
     JFileChooser chooser = new JFileChooser(app.registry().paths().root().toFile());
@@ -327,7 +327,7 @@ public final class ControlsPanel extends JPanel {
     chooser.setSelectedFile(app.registry().paths().root().resolve("recordings").toFile());
     if (chooser.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
       Path folder = chooser.getSelectedFile().toPath();
-      app.startRecording(folder);
+      app.recording().start(folder);
     }
   }
 
@@ -347,16 +347,16 @@ public final class ControlsPanel extends JPanel {
       var parts = app.simulation().scene().parts();
       sceneInfo.setText(parts.isEmpty() ? "no characters" : parts.size() == 1
           ? "parameters: " + parts.get(0).paramsSource() : parts.size() + " characters");
-      pause.setText(app.paused() ? "Resume" : "Pause");
-      record.setText(app.recording() ? "Stop recording" : "Record...");
+      pause.setText(app.playback().paused() ? "Resume" : "Pause");
+      record.setText(app.recording().active() ? "Stop recording" : "Record...");
       for (int i = 0; i < PlaybackClock.SPEEDS.length; i++) {
-        if (PlaybackClock.SPEEDS[i] == app.speed()) {
+        if (PlaybackClock.SPEEDS[i] == app.playback().speed()) {
           speed.setSelectedIndex(i);
         }
       }
-      follow.setSelected(app.follow());
-      loop.setSelected(app.loop());
-      help.setSelected(app.draw().help);
+      follow.setSelected(app.playback().follow());
+      loop.setSelected(app.playback().loop());
+      help.setSelected(app.display().draw().help);
       drawBoxes.forEach((box, get) -> box.setSelected(get.get()));
       FluidParams f = app.fluid();
       fluidModel.setSelectedItem(f.model());

@@ -216,7 +216,7 @@ public final class OptimizePanel extends Section {
       j = new OptimizationJob(character, e, app.settings(), s, app.registry().paths().library(),
           app.registry().paths().runs());
     } catch (RuntimeException ex) {
-      app.error(SceneLoader.message(ex));
+      app.statusLine().error(SceneLoader.message(ex));
       return;
     }
     job = j;
@@ -232,7 +232,7 @@ public final class OptimizePanel extends Section {
     replayScene = Scene.of("optimizing " + name, "", List.of(new ScenePart(character.id(), e.name(), null, null)),
         CameraHint.DEFAULT);
     replay.setSelected(true);
-    app.setLoop(true);
+    app.playback().setLoop(true);
     status.setText("starting " + name + " (seed " + j.settings().seed() + ")");
     optimize.setEnabled(false);
     stop.setEnabled(true);
@@ -259,7 +259,7 @@ public final class OptimizePanel extends Section {
       public void failed(String message) {
         SwingUtilities.invokeLater(() -> {
           finish("failed: " + message);
-          app.error("optimization failed: " + message);
+          app.statusLine().error("optimization failed: " + message);
         });
       }
     });
@@ -300,7 +300,7 @@ public final class OptimizePanel extends Section {
       String line = String.format(Locale.ROOT, "restart %d gen %d/%d, %d evals, best %.6g", last.restart(),
           last.generation(), job.settings().iterations(), evaluations, bestCost);
       status.setText(line);
-      app.setStatus("optimizing: " + line);
+      app.statusLine().set("optimizing: " + line);
     }
     long now = System.currentTimeMillis();
     if (pendingBest != null && replay.isSelected() && now - lastReplay >= REPLAY_EVERY_MS && replayDue()) {
@@ -350,8 +350,8 @@ public final class OptimizePanel extends Section {
   private void finish(String line) {
     refresh.stop();
     status.setText(line);
-    app.setStatus(line);
-    app.setLoop(false);
+    app.statusLine().set(line);
+    app.playback().setLoop(false);
     stop.setEnabled(false);
     busy = false;
     lastLine = line;

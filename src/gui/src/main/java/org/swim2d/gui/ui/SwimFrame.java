@@ -39,7 +39,7 @@ public final class SwimFrame extends JFrame {
     setLayout(new BorderLayout());
     add(view, BorderLayout.CENTER);
     add(side, BorderLayout.EAST);
-    app.setDialogParent(this);
+    app.statusLine().setDialogParent(this);
     app.addListener(view::repaint);
     setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
     addWindowListener(new WindowAdapter() {
@@ -84,8 +84,8 @@ public final class SwimFrame extends JFrame {
     if (dt > 0) {
       fps = 0.9 * fps + 0.1 / dt;
     }
-    app.setFps(fps);
-    app.tick(dt);
+    app.playback().setFps(fps);
+    app.playback().tick(dt);
     view.repaint();
   }
 
@@ -105,7 +105,7 @@ public final class SwimFrame extends JFrame {
   public void shutdown() {
     timer.stop();
     watcher.stop();
-    app.stopRecording();
+    app.recording().stop();
     var job = optimize.job();
     if (job != null && job.running()) {
       job.stop();

@@ -45,15 +45,15 @@ public final class WorldView extends JComponent {
         requestFocusInWindow();
         lastX = e.getX();
         lastY = e.getY();
-        Vec2 p = app.toWorld(e.getX(), e.getY());
+        Vec2 p = app.hands().toWorld(e.getX(), e.getY());
         if (SwingUtilities.isLeftMouseButton(e)) {
           if ((e.getModifiersEx() & InputEvent.CTRL_DOWN_MASK) != 0) {
-            app.toggleStatic(p);
+            app.hands().toggleStatic(p);
           } else if ((e.getModifiersEx() & InputEvent.SHIFT_DOWN_MASK) != 0) {
             aimFrom = p;
             aimTo = p;
-          } else if (!app.grab(p)) {
-            targeting = app.steerTo(p); // in the water, not on a body: a target to swim to
+          } else if (!app.hands().grab(p)) {
+            targeting = app.steering().steerTo(p); // in the water, not on a body: a target to swim to
           }
         } else {
           panning = true;
@@ -63,18 +63,18 @@ public final class WorldView extends JComponent {
 
       @Override
       public void mouseDragged(MouseEvent e) {
-        Vec2 p = app.toWorld(e.getX(), e.getY());
+        Vec2 p = app.hands().toWorld(e.getX(), e.getY());
         if (panning) {
-          app.camera().pan(e.getX() - lastX, e.getY() - lastY);
-          if (app.follow()) {
-            app.setFollow(false);
+          app.display().camera().pan(e.getX() - lastX, e.getY() - lastY);
+          if (app.playback().follow()) {
+            app.playback().setFollow(false);
           }
         } else if (aimFrom != null) {
           aimTo = p;
         } else if (targeting) {
-          app.steerTo(p);
+          app.steering().steerTo(p);
         } else {
-          app.drag(p);
+          app.hands().drag(p);
         }
         lastX = e.getX();
         lastY = e.getY();
@@ -84,20 +84,20 @@ public final class WorldView extends JComponent {
       @Override
       public void mouseReleased(MouseEvent e) {
         if (aimFrom != null) {
-          app.fireBomb(aimFrom, app.toWorld(e.getX(), e.getY()));
+          app.hands().fireBomb(aimFrom, app.hands().toWorld(e.getX(), e.getY()));
           aimFrom = null;
           aimTo = null;
         }
         panning = false;
         targeting = false;
-        app.release();
+        app.hands().release();
         repaint();
       }
 
       @Override
       public void mouseWheelMoved(MouseWheelEvent e) {
         double notches = e.getPreciseWheelRotation();
-        app.camera().zoomAt(e.getX(), e.getY(), Math.pow(notches < 0 ? 1.05 : 0.95, Math.abs(notches)));
+        app.display().camera().zoomAt(e.getX(), e.getY(), Math.pow(notches < 0 ? 1.05 : 0.95, Math.abs(notches)));
         repaint();
       }
     };
@@ -108,18 +108,18 @@ public final class WorldView extends JComponent {
   }
 
   private void bindKeys() {
-    key("P", app::togglePause);
-    key("S", app::stepOnce);
+    key("P", app.playback()::togglePause);
+    key("S", app.playback()::stepOnce);
     key("R", app::reset);
     key("OPEN_BRACKET", () -> app.next(-1));
     key("CLOSE_BRACKET", () -> app.next(1));
-    key("COMMA", () -> app.changeSpeed(-1));
-    key("PERIOD", () -> app.changeSpeed(1));
-    key("F", () -> app.setFollow(!app.follow()));
-    key("C", app::resetCamera);
-    key("SPACE", app::launchBomb);
+    key("COMMA", () -> app.playback().changeSpeed(-1));
+    key("PERIOD", () -> app.playback().changeSpeed(1));
+    key("F", () -> app.playback().setFollow(!app.playback().follow()));
+    key("C", app.display()::resetCamera);
+    key("SPACE", app.hands()::launchBomb);
     key("L", this::choosePath);
-    key("X", app::stopSteering);
+    key("X", app.steering()::stopSteering);
     key("M", this::chooseStrokes);
     key("H", this::toggleHelp);
     key("F1", this::toggleHelp);
@@ -131,7 +131,7 @@ public final class WorldView extends JComponent {
     JFileChooser chooser = new JFileChooser((java.nio.file.Files.isDirectory(paths) ? paths : root).toFile());
     chooser.setFileFilter(new FileNameExtensionFilter("Path files (*.json)", "json"));
     if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
-      app.loadPath(chooser.getSelectedFile().toPath());
+      app.steering().loadPath(chooser.getSelectedFile().toPath());
     }
   }
 
@@ -143,13 +143,13 @@ public final class WorldView extends JComponent {
     chooser.setDialogTitle("Cruise stroke (<prefix>_cruise.csv; climb, dive and turn beside it)");
     chooser.setFileFilter(new FileNameExtensionFilter("Cruise strokes (*_cruise.csv)", "csv"));
     if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
-      app.loadStrokes(chooser.getSelectedFile().toPath());
+      app.steering().loadStrokes(chooser.getSelectedFile().toPath());
     }
   }
 
   private void toggleHelp() {
-    app.draw().help = !app.draw().help;
-    app.drawingChanged();
+    app.display().draw().help = !app.display().draw().help;
+    app.display().drawingChanged();
   }
 
   private void key(String name, Runnable action) {
@@ -168,12 +168,13 @@ public final class WorldView extends JComponent {
   protected void paintComponent(Graphics g0) {
     Graphics2D g = (Graphics2D) g0.create();
     try {
-      app.camera().setViewport(getWidth(), getHeight());
-      app.renderer().draw(g, app.simulation(), app.camera(), app.draw(), app.overlay(true));
+      Display d = app.display();
+      d.camera().setViewport(getWidth(), getHeight());
+      d.renderer().draw(g, app.simulation(), d.camera(), d.draw(), d.overlay(true));
       if (aimFrom != null && aimTo != null) {
         g.setColor(Palette.BOMB);
         g.setStroke(new BasicStroke(1.5f));
-        var cam = app.camera();
+        var cam = d.camera();
         g.draw(new Line2D.Double(cam.screenX(aimFrom.x), cam.screenY(aimFrom.y), cam.screenX(aimTo.x),
             cam.screenY(aimTo.y)));
       }

@@ -36,7 +36,7 @@ class HudSettleAndEndTest {
   void hudDuringSettleShowsNoNanSpeedNorAViolationOf400() {
     SwimApp app = eel();
     for (int k = 0; k < 60; k++) { // 1 s of the 2 s settle
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     String shown = text(app.simulation().hud());
     assertEquals("settling until 2 s: nothing scored yet  (default)", shown);
@@ -48,7 +48,7 @@ class HudSettleAndEndTest {
     SwimApp app = eel();
     long steps = Episode.stepsFor(12, app.simulation().episode().dt());
     for (long k = 0; k < steps + 300; k++) { // 5 s past the end, as a window left running
-      app.stepOnce();
+      app.playback().stepOnce();
     }
     HudState h = app.simulation().hud();
     assertNotNull(h.atEnd());
@@ -66,8 +66,8 @@ class HudSettleAndEndTest {
     Path file = TestFiles.params(dir, "eel", "default", 4);
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
     assertTrue(app.load(Scene.of("t", "Opened", List.of(new ScenePart("eel", "default", file, null)),
-        CameraHint.DEFAULT)), app.lastError());
-    app.setPaused(true);
+        CameraHint.DEFAULT)), app.statusLine().lastError());
+    app.playback().setPaused(true);
     return app;
   }
 }

@@ -30,11 +30,13 @@ import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.progress.Progress;
 import org.swim2d.optimize.progress.ProgressListener;
 import org.swim2d.optimize.replay.Statistics;
+import org.swim2d.optimize.run.CheckpointSlots;
 import org.swim2d.optimize.run.ExperimentSearch;
 import org.swim2d.optimize.run.FirstFeasible;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
 import org.swim2d.optimize.run.RunJournal;
+import org.swim2d.optimize.run.RunJson;
 import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.RunSubject;
 import org.swim2d.optimize.run.RunTimes;
@@ -150,8 +152,8 @@ public final class Optimization {
     if (!Files.isDirectory(dir)) {
       throw new InputException(dir + ": not a folder (--resume takes a run folder)");
     }
-    String digest = Files.exists(dir.resolve(RunDirectory.RUN_JSON)) ? RunDirectory.runJsonDigest(dir) : null;
-    RunInfo info = RunDirectory.readRunInfo(dir);
+    String digest = Files.exists(dir.resolve(RunDirectory.RUN_JSON)) ? RunJson.fileDigest(dir) : null;
+    RunInfo info = RunJson.read(dir);
     Path json = dir.resolve(RunDirectory.RUN_JSON);
     if (!info.outcome().interrupted()) {
       throw new InputException(json + ": the run completed; there is nothing to resume (a finished run is never "
@@ -173,7 +175,7 @@ public final class Optimization {
         : info.settings().toBuilder().threads(c.threadCount()).build();
     check(s, character.layout().size());
     List<RestartResult> completed = info.outcome().completedRestarts();
-    List<SavedState> saved = RunDirectory.readSaved(dir, character.layout().size()).stream()
+    List<SavedState> saved = CheckpointSlots.read(dir, character.layout().size()).stream()
         .filter(st -> completed.stream().noneMatch(r -> r.restart() == st.state().restart())).toList();
     String identity = new RunRecord(character, experiment, subject.characterFile(), episode, s).identity();
     for (SavedState st : saved) {
@@ -422,7 +424,7 @@ public final class Optimization {
       // Checked again now that no other process can write the folder: one may have finished a run in it (or a
       // resume of it) between this command's planning and its lock.
       if (job.resumed()) {
-        if (!RunDirectory.runJsonDigest(job.folder()).equals(job.runJsonDigest())) {
+        if (!RunJson.fileDigest(job.folder()).equals(job.runJsonDigest())) {
           throw new InputException(job.folder() + ": another swim-optimize wrote this run while this one started "
               + "(run.json changed); see its run.json, and --resume again if it is still interrupted");
         }

@@ -40,7 +40,7 @@ final class CheckpointWriter implements AutoCloseable {
       write(() -> {
         SavedState s = slot.getAndSet(null);
         if (s != null) {
-          dir.writeState(s);
+          CheckpointSlots.write(dir.folder(), s);
         }
       });
     } else {

@@ -1,11 +1,16 @@
 package org.swim2d.optimize.run;
 
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 import java.util.HexFormat;
 import java.util.List;
 import java.util.Map;
+import org.swim2d.control.base.InputException;
 import org.swim2d.search.GenerationStats;
 
 /**
@@ -17,6 +22,12 @@ import org.swim2d.search.GenerationStats;
  */
 final class Digests {
   static final String PREFIX = "sha256:";
+  /** run.json's and a state file's sum of the rest of its content. */
+  static final String DIGEST = "digest";
+  /** run.json's sum of the completed restarts' history rows; a state file's of its restart's rows so far. */
+  static final String HISTORY_DIGEST = "historyDigest";
+  /** A state file's sum of the identity of the run that wrote it ({@link RunRecord#identity()}). */
+  static final String RUN_DIGEST = "runDigest";
 
   private Digests() {}
 
@@ -59,5 +70,24 @@ final class Digests {
     StringBuilder b = new StringBuilder();
     new java.util.TreeMap<>(byRestart).forEach((k, v) -> b.append(k).append(':').append(v).append('\n'));
     return of(b.toString().getBytes(StandardCharsets.UTF_8));
+  }
+
+  /**
+   * Checks a file's own sum and takes it and the history sum out of {@code tree} (the rest is the record): returns
+   * the history sum (null if none). A file without a sum (written before they were kept) is taken as it is.
+   *
+   * @throws InputException if the sum does not match: the file changed after it was written
+   */
+  static String verified(JsonNode tree, ObjectMapper mapper) throws JsonProcessingException {
+    if (tree == null || !tree.isObject()) {
+      return null;
+    }
+    ObjectNode o = (ObjectNode) tree;
+    JsonNode digest = o.remove(DIGEST);
+    if (digest != null && !(digest.isTextual() && digest.asText().equals(of(mapper.writeValueAsBytes(o))))) {
+      throw new InputException("its content does not match its digest: it changed after it was written");
+    }
+    JsonNode history = o.remove(HISTORY_DIGEST);
+    return history == null || !history.isTextual() ? null : history.asText();
   }
 }

@@ -9,7 +9,7 @@ import org.swim2d.search.SearchSettings;
 
 /**
  * The content of run.json: everything needed to reproduce a run (subject, settings with the seed, versions)
- * and what it found and cost. Written and read by {@link RunDirectory}.
+ * and what it found and cost. Written and read by {@link RunJson}.
  *
  * @param format {@value #FORMAT}, bumped if the layout changes
  * @param subject what was optimized

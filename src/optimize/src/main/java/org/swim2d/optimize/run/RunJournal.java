@@ -123,7 +123,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
       Map<Integer, String> historySums) {
     List<GenerationStats> kept = sorted(kept(history, resume));
     java.nio.file.Path file = folder.resolve(RunDirectory.HISTORY);
-    String recorded = RunDirectory.recordedHistoryDigest(folder);
+    String recorded = RunJson.historyDigest(folder);
     if (recorded != null && !resume.completed().isEmpty()) {
       Map<Integer, String> sums = new TreeMap<>();
       for (RestartResult r : resume.completed()) {
@@ -180,7 +180,8 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     Map<String, String> metadata = record.metadata(so.best().orElseThrow());
     checkpoints.write(() -> dir.writeParams(record.character().layout(), best, metadata));
     writeRunInfo(RunOutcome.RUNNING);
-    checkpoints.write(() -> dir.deleteState(r.restart())); // after its last state and the run.json that keeps it
+    // after its last state and the run.json that keeps it
+    checkpoints.write(() -> CheckpointSlots.delete(dir.folder(), r.restart()));
   }
 
   /**
@@ -206,14 +207,14 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     }
     List<GenerationStats> ordered = sorted(rows);
     dir.writeHistory(ordered, constrained);
-    dir.writeRunInfo(RunInfo.of(record.subject(), record.search(), RunOutcome.of(result, terms, goals,
+    RunJson.write(dir.folder(), RunInfo.of(record.subject(), record.search(), RunOutcome.of(result, terms, goals,
         result.interrupted() ? RunOutcome.INTERRUPTED : RunOutcome.COMPLETED).withFirstFeasible(firstFeasible),
         times()), historySum(), true);
     if (plotTitle != null) {
       dir.writePlot(ordered, plotTitle);
     }
     if (!result.interrupted()) {
-      result.restarts().forEach(r -> dir.deleteState(r.restart()));
+      result.restarts().forEach(r -> CheckpointSlots.delete(dir.folder(), r.restart()));
     }
     return best;
   }
@@ -293,13 +294,13 @@ public final class RunJournal implements SearchListener, AutoCloseable {
   private void writeRunInfo(String status) {
     RunInfo info = snapshot(status);
     String history = historySum();
-    checkpoints.write(() -> dir.writeRunInfo(info, history, false));
+    checkpoints.write(() -> RunJson.write(dir.folder(), info, history, false));
     lastProgress = System.nanoTime();
   }
 
   /** run.json's progress, written now on this thread (the writer has stopped), forced to the disk if durable. */
   private void writeRunInfo(String status, boolean durable) {
-    dir.writeRunInfo(snapshot(status), historySum(), durable);
+    RunJson.write(dir.folder(), snapshot(status), historySum(), durable);
   }
 
   /** The sum of the completed restarts' rows for run.json (null while none has completed). */

@@ -37,13 +37,13 @@ public record RunMatch(RunSubject subject, SearchSettings settings, Map<String, 
   }
 
   private static JsonNode subjectTree(RunSubject s) {
-    ObjectNode t = (ObjectNode) RunDirectory.tree(s);
+    ObjectNode t = (ObjectNode) RunJson.tree(s);
     t.remove("characterSource"); // where the file was found: the hash says whether it is the same
     return t;
   }
 
   private static JsonNode settingsTree(SearchSettings s) {
-    ObjectNode t = (ObjectNode) RunDirectory.tree(s);
+    ObjectNode t = (ObjectNode) RunJson.tree(s);
     t.remove("threads"); // never changes a result
     return t;
   }
@@ -51,7 +51,7 @@ public record RunMatch(RunSubject subject, SearchSettings settings, Map<String, 
   private static JsonNode versionsTree(Map<String, String> v) {
     Map<String, String> program = new TreeMap<>(v == null ? Map.of() : v);
     program.keySet().removeAll(MACHINE);
-    return RunDirectory.tree(program);
+    return RunJson.tree(program);
   }
 
   /** The first leaf where {@code run} and {@code task} differ, depth first in the task's order, or null. */

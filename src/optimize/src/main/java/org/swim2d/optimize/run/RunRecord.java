@@ -63,10 +63,10 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
    */
   public String identity() {
     com.fasterxml.jackson.databind.node.ObjectNode subjectTree =
-        (com.fasterxml.jackson.databind.node.ObjectNode) RunDirectory.tree(subject());
+        (com.fasterxml.jackson.databind.node.ObjectNode) RunJson.tree(subject());
     subjectTree.remove("characterSource");
     com.fasterxml.jackson.databind.node.ObjectNode settingsTree =
-        (com.fasterxml.jackson.databind.node.ObjectNode) RunDirectory.tree(search);
+        (com.fasterxml.jackson.databind.node.ObjectNode) RunJson.tree(search);
     settingsTree.remove("threads");
     String text = "subject " + subjectTree + "\nsettings " + settingsTree + "\n";
     return Digests.of(text.getBytes(java.nio.charset.StandardCharsets.UTF_8));

@@ -10,7 +10,7 @@ import org.swim2d.search.RestartState;
  *
  * @param state the restart's state after a complete generation
  * @param history {@code sha256:...} of its rows 1..g as history.csv writes them; null in checkpoints written before the sums were kept
- *     (all of {@link RunDirectory#STATE_FORMAT_1}, and format 2 files of earlier versions)
+ *     (all of {@link CheckpointSlots#FORMAT_1}, and format 2 files of earlier versions)
  * @param run {@code sha256:...} of the identity of the run that wrote it ({@link RunRecord#identity()}), so a
  *     resume refuses a checkpoint of another run; null in checkpoints written before it was kept
  */

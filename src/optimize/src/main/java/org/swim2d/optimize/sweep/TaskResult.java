@@ -12,6 +12,7 @@ import org.swim2d.optimize.run.EvaluationRecord;
 import org.swim2d.optimize.run.FirstFeasible;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
+import org.swim2d.optimize.run.RunJson;
 import org.swim2d.optimize.run.RunMatch;
 
 /**
@@ -129,7 +130,7 @@ public record TaskResult(SweepTask task, TaskState state, Map<String, String> va
     if (state.status() == TaskState.Status.COMPLETED) {
       try {
         eval = EvaluationRecord.read(folder.resolve(TaskState.EVAL));
-        RunInfo info = RunDirectory.readRunInfo(folder);
+        RunInfo info = RunJson.read(folder);
         convergence = Convergence.of(RunDirectory.readHistory(folder));
         v.put("cost", Double.toString(eval.cost()));
         for (String term : TERMS) {

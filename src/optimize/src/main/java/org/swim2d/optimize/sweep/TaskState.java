@@ -19,6 +19,7 @@ import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.run.EvaluationRecord;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
+import org.swim2d.optimize.run.RunJson;
 import org.swim2d.optimize.run.RunMatch;
 
 /**
@@ -157,7 +158,7 @@ public record TaskState(Status status, Next next, String detail) {
     }
     RunInfo info;
     try {
-      info = RunDirectory.readRunInfo(folder);
+      info = RunJson.read(folder);
     } catch (InputException e) {
       return new TaskState(Status.FAILED, Next.REFUSE, e.getMessage());
     }

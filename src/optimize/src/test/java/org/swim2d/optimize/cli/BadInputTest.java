@@ -19,6 +19,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.swim2d.optimize.run.CheckpointSlots;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.search.CmaOptions;
 import org.swim2d.search.CmaParameters;
@@ -88,7 +89,8 @@ class BadInputTest {
     HansenCma other = new HansenCma(CmaParameters.of(7, 5, 2), CmaOptions.original(2, 1e-10), new double[7], 0.2,
         true, new JavaRandom(3));
     other.tell(new double[] {other.ask().length, 1, 2, 3, 4});
-    RunDirectory.create(inputs.resolve("foreign")).writeState(new RestartState(0, 3, 5, other.snapshot(), 0));
+    CheckpointSlots.write(RunDirectory.create(inputs.resolve("foreign")).folder(),
+        new RestartState(0, 3, 5, other.snapshot(), 0));
   }
 
   static Stream<Arguments> cases() {

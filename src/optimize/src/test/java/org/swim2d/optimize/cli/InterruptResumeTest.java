@@ -19,6 +19,7 @@ import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.swim2d.optimize.run.CheckpointSlots;
 
 /**
  * A real JVM killed with SIGKILL at several moments (after its first generation, in the middle of a restart, with
@@ -87,7 +88,7 @@ class InterruptResumeTest {
     for (Moment m : List.of(new Moment("2:6", "SMALL"), new Moment("4:3", "LARGE"))) {
       Path run = tmp.resolve("bipop-kill-" + m.regime());
       Child.start(run, m.pause(), with(bipop, "--out", run.toString())).killed();
-      var states = org.swim2d.optimize.run.RunDirectory.readStates(run);
+      var states = CheckpointSlots.states(run);
       assertTrue(states.size() <= 1, "one restart at a time: " + states.size());
       // A checkpoint the writer had written before the kill names the restart's regime (the schedule is in it).
       states.forEach(s -> assertEquals(m.regime(), s.plan().regime().name()));
@@ -120,7 +121,7 @@ class InterruptResumeTest {
     for (String pause : List.of("0:1", "0:12")) {
       Path run = tmp.resolve("goals-kill-" + pause.replace(':', '-'));
       Child.start(run, pause, with(goals, "--out", run.toString())).killed();
-      assertTrue(org.swim2d.optimize.run.RunDirectory.readStates(run).stream()
+      assertTrue(CheckpointSlots.states(run).stream()
           .allMatch(st -> st.transform().size() == 4 + 4 * 2), "the Lagrangian's state of two constraints");
       Cli.Run resumed = Cli.run("--resume", run.toString(), "--quiet", "--threads", "2");
       assertEquals(0, resumed.status(), pause + ": " + resumed);

@@ -27,9 +27,11 @@ import org.swim2d.optimize.TestSwimmers;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.launch.Optimization;
+import org.swim2d.optimize.run.CheckpointSlots;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
 import org.swim2d.optimize.run.RunJournal;
+import org.swim2d.optimize.run.RunJson;
 import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.RunSubject;
 import org.swim2d.optimize.setting.PairSearch;
@@ -111,7 +113,7 @@ class NoFalseSuccessTest {
       return evaluator.cost(x);
     }, journal, new Cancellation(), ResumePoint.NONE));
     journal.abort(broken);
-    assertEquals(2, RunDirectory.readStates(folder.folder()).get(0).engine().iteration());
+    assertEquals(2, CheckpointSlots.states(folder.folder()).get(0).engine().iteration());
     return folder.folder();
   }
 
@@ -153,7 +155,7 @@ class NoFalseSuccessTest {
     // Its own checkpoint: the identity it carries is the one run.json gives back, so it resumes and completes.
     Cli.Run own = Cli.run("--resume", mine.toString(), "--quiet");
     assertEquals(0, own.status(), own.toString());
-    assertEquals("completed", RunDirectory.readRunInfo(mine).outcome().status());
+    assertEquals("completed", RunJson.read(mine).outcome().status());
   }
 
   // ---- a full disk ----
@@ -362,11 +364,11 @@ class NoFalseSuccessTest {
     SearchSettings s = SearchSettings.builder().iterations(1).population(4).seed(3).threads(1).build();
     Path run = stoppedAtOnce("builtin-run", eel, s);
     // run.json as a run of the jar's eel records it: its ID as the file, the built-in source.
-    RunInfo info = RunDirectory.readRunInfo(run);
+    RunInfo info = RunJson.read(run);
     RunSubject sub = info.subject();
     RunSubject builtInSubject = new RunSubject(sub.character(), "eel", sub.characterHash(), sub.experiment(),
         sub.dimension(), sub.options(), CharacterLibrary.BUILT_IN + ":/" + CharacterLibrary.RESOURCE + "/eel.json");
-    RunDirectory.create(run).writeRunInfo(RunInfo.of(builtInSubject, info.settings(), info.outcome(),
+    RunJson.write(RunDirectory.create(run).folder(), RunInfo.of(builtInSubject, info.settings(), info.outcome(),
         info.times()));
     // Resumed where characters/eel.json is another eel.
     Path here = Files.createDirectories(tmp.resolve("here/characters"));
@@ -382,7 +384,7 @@ class NoFalseSuccessTest {
       System.setProperty("swim2d.root", root);
     }
     assertEquals(0, r.status(), r.toString());
-    assertEquals("completed", RunDirectory.readRunInfo(run).outcome().status());
-    assertEquals(eel.contentHash(), RunDirectory.readRunInfo(run).subject().characterHash());
+    assertEquals("completed", RunJson.read(run).outcome().status());
+    assertEquals(eel.contentHash(), RunJson.read(run).subject().characterHash());
   }
 }

@@ -67,16 +67,16 @@ class RunDirectoryTest {
     RunDirectory run = RunDirectory.create(dir.resolve("runs/tadpole_highIters-x"));
     run.writeParams(LAYOUT, result.bestVector(), ParameterFile.metadata("tadpole", "highIters", result.bestCost()));
     run.writeHistory(history.rows());
-    run.writeRunInfo(info);
+    RunJson.write(run.folder(), info);
     run.writePlot(history.rows(), "tadpole highIters");
 
     try (Stream<Path> files = Files.list(run.folder())) {
       assertEquals(List.of("convergence.png", "history.csv", "params.csv", "run.json"),
           files.map(p -> p.getFileName().toString()).sorted().toList(), "no temporary files left");
     }
-    RunInfo back = RunDirectory.readRunInfo(run.folder());
+    RunInfo back = RunJson.read(run.folder());
     assertEquals(info, back);
-    assertEquals(result.completedRestarts(), RunDirectory.readCompletedRestarts(run.folder()));
+    assertEquals(result.completedRestarts(), RunJson.completedRestarts(run.folder()));
     assertEquals(withoutTimes(history.rows()), withoutTimes(RunDirectory.readHistory(run.folder())),
         "every column but the wall time, which history.csv leaves to run.json");
     assertEquals(result.bestCost(), back.outcome().bestCost());
@@ -98,7 +98,7 @@ class RunDirectoryTest {
     assertEquals(ConvergencePlot.WIDTH, png.getWidth());
     assertEquals(ConvergencePlot.HEIGHT, png.getHeight());
 
-    String json = RunDirectory.toJson(info);
+    String json = RunJson.toJson(info);
     for (String key : List.of("\"characterHash\" : \"sha256:abc\"", "\"experiment\" : \"highIters\"",
         "\"seed\" : -7", "\"interrupted\" : false", "\"penalisedEvaluations\"", "\"cpuSeconds\"",
         "\"startTime\"", "\"restarts\"", "\"covariance\" : \"DIAGONAL\"", "\"bestTerms\"")) {
@@ -112,7 +112,7 @@ class RunDirectoryTest {
     assertEquals(SearchSettings.Strategy.HANSEN, hansen.strategy(), "the default");
     SearchResult result = new CmaesSearch(hansen, 3).run(SPHERE);
     RunDirectory run = RunDirectory.create(dir.resolve("s"));
-    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), hansen, result,
+    RunJson.write(run.folder(), RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), hansen, result,
         Map.of(), RunTimes.start().stop()));
     String json = Files.readString(run.file(RunDirectory.RUN_JSON));
     assertTrue(json.contains("\"strategy\" : \"HANSEN\""), json);
@@ -120,18 +120,18 @@ class RunDirectoryTest {
     assertTrue(json.matches("(?s).*,\n  \"digest\" : \"sha256:[0-9a-f]{64}\"\n}"), json);
     json = json.replaceFirst(",\n  \"digest\" : \"sha256:[0-9a-f]{64}\"", "");
     assertTrue(json.contains("\"format\" : \"swim2d-run/2\""), json);
-    assertEquals(hansen, RunDirectory.readRunInfo(run.folder()).settings());
+    assertEquals(hansen, RunJson.read(run.folder()).settings());
 
     // Format 1 without a strategy: Commons, the only engine then.
     String old = json.replace(",\n    \"strategy\" : \"HANSEN\"", "").replace("swim2d-run/2", "swim2d-run/1");
     Files.writeString(run.file(RunDirectory.RUN_JSON), old);
-    SearchSettings read = RunDirectory.readRunInfo(run.folder()).settings();
+    SearchSettings read = RunJson.read(run.folder()).settings();
     assertEquals(hansen.toBuilder().strategy(SearchSettings.Strategy.COMMONS).build(), read);
 
     // Format 1 of the former clean-room 'original' strategy: a one-line reason, not a wrong resume.
     Files.writeString(run.file(RunDirectory.RUN_JSON), json.replace("\"HANSEN\"", "\"ORIGINAL\"")
         .replace("swim2d-run/2", "swim2d-run/1"));
-    InputException e = assertThrows(InputException.class, () -> RunDirectory.readRunInfo(run.folder()));
+    InputException e = assertThrows(InputException.class, () -> RunJson.read(run.folder()));
     assertTrue(e.getMessage().contains("earlier separable 'original' strategy"), e.getMessage());
   }
 
@@ -151,13 +151,13 @@ class RunDirectoryTest {
     });
     SearchResult partial = search.run(SPHERE, stopInRestart1, cancel, List.of());
     RunDirectory run = RunDirectory.create(dir.resolve("r"));
-    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), settings, partial,
+    RunJson.write(run.folder(), RunInfo.of(new RunSubject("paddle", "paddle", "h", null, 3, null), settings, partial,
         Map.of(), RunTimes.start().stop()));
     run.writeHistory(history.rows());
-    assertTrue(RunDirectory.readRunInfo(run.folder()).outcome().interrupted());
-    assertEquals(StopReason.INTERRUPTED, RunDirectory.readRunInfo(run.folder()).outcome().restarts().get(1).stop());
+    assertTrue(RunJson.read(run.folder()).outcome().interrupted());
+    assertEquals(StopReason.INTERRUPTED, RunJson.read(run.folder()).outcome().restarts().get(1).stop());
 
-    List<org.swim2d.search.RestartResult> done = RunDirectory.readCompletedRestarts(run.folder());
+    List<org.swim2d.search.RestartResult> done = RunJson.completedRestarts(run.folder());
     assertEquals(List.of(0), done.stream().map(r -> r.restart()).toList());
     HistoryRecorder resumedHistory = HistoryRecorder.resuming(RunDirectory.readHistory(run.folder()), done);
     SearchResult resumed = search.run(SPHERE, resumedHistory, new Cancellation(), done);
@@ -176,10 +176,10 @@ class RunDirectoryTest {
     SearchResult nothing = new CmaesSearch(settings, 2).run(SPHERE, SearchListener.NONE, cancel, List.of());
     RunDirectory run = RunDirectory.create(dir.resolve("empty"));
     run.writePlot(List.of(), "nothing");
-    run.writeRunInfo(RunInfo.of(new RunSubject("paddle", null, null, null, 2, null), settings, nothing, Map.of(),
-        RunTimes.start().stop()));
+    RunJson.write(run.folder(), RunInfo.of(new RunSubject("paddle", null, null, null, 2, null), settings, nothing,
+        Map.of(), RunTimes.start().stop()));
     assertNotNull(ImageIO.read(run.file(RunDirectory.PLOT).toFile()));
-    RunInfo back = RunDirectory.readRunInfo(run.folder());
+    RunInfo back = RunJson.read(run.folder());
     assertNull(back.outcome().bestCost());
     assertTrue(back.outcome().interrupted());
   }
@@ -213,11 +213,11 @@ class RunDirectoryTest {
   @Test
   void badRunFolders() throws IOException {
     Path missing = dir.resolve("nope");
-    InputException e = assertThrows(InputException.class, () -> RunDirectory.readCompletedRestarts(missing));
+    InputException e = assertThrows(InputException.class, () -> RunJson.completedRestarts(missing));
     assertEquals(missing.resolve("run.json") + ": file not found (is " + missing + " a run folder?)", e.getMessage());
     Path broken = Files.createDirectories(dir.resolve("broken"));
     Files.writeString(broken.resolve("run.json"), "{\"format\": \"swim2d-run/1\", \"subject\": 3");
-    e = assertThrows(InputException.class, () -> RunDirectory.readRunInfo(broken));
+    e = assertThrows(InputException.class, () -> RunJson.read(broken));
     assertTrue(e.getMessage().startsWith(broken.resolve("run.json") + ": cannot read the run record ("),
         e.getMessage());
     assertFalse(e.getMessage().contains("\n"));
@@ -243,22 +243,22 @@ class RunDirectoryTest {
       double[][] x = cma.ask();
       cma.tell(java.util.Arrays.stream(x).mapToDouble(v -> SPHERE.cost(v)).toArray());
       org.swim2d.search.RestartState s = new org.swim2d.search.RestartState(0, 2, 8, cma.snapshot(), 0);
-      run.writeState(s);
+      CheckpointSlots.write(run.folder(), s);
       written.add(s);
     }
-    assertEquals(List.of(written.get(5)), RunDirectory.readStates(run.folder()), "the newer of the two slots");
+    assertEquals(List.of(written.get(5)), CheckpointSlots.states(run.folder()), "the newer of the two slots");
     Path slot6 = run.file("state/restart-0.0.json");
     byte[] whole = Files.readAllBytes(slot6);
     Files.write(slot6, java.util.Arrays.copyOf(whole, whole.length / 2)); // a kill in the middle of the write
-    assertEquals(List.of(written.get(4)), RunDirectory.readStates(run.folder()));
+    assertEquals(List.of(written.get(4)), CheckpointSlots.states(run.folder()));
     Files.write(slot6, new byte[0]); // a kill between truncating and writing
-    assertEquals(List.of(written.get(4)), RunDirectory.readStates(run.folder()));
+    assertEquals(List.of(written.get(4)), CheckpointSlots.states(run.folder()));
     Files.delete(run.file("state/restart-0.1.json"));
-    assertEquals(List.of(), RunDirectory.readStates(run.folder()), "the first write cut off: start from the seed");
+    assertEquals(List.of(), CheckpointSlots.states(run.folder()), "the first write cut off: start from the seed");
     Files.writeString(slot6, "{\"format\" : \"swim2d-checkpoint/1\", \"restart\" : 3 }");
-    InputException e = assertThrows(InputException.class, () -> RunDirectory.readStates(run.folder()));
+    InputException e = assertThrows(InputException.class, () -> CheckpointSlots.states(run.folder()));
     assertTrue(e.getMessage().contains("restart-0.0.json: damaged checkpoint"), e.getMessage());
-    run.deleteState(0);
+    CheckpointSlots.delete(run.folder(), 0);
     assertFalse(Files.exists(run.file("state")));
   }
 
@@ -276,8 +276,8 @@ class RunDirectoryTest {
     var state = new org.swim2d.search.RestartState(2, 77, 6, cma.snapshot(), 1, 1,
         new org.swim2d.search.Incumbent(List.of(0.1, 0.2, 0.3),
             org.swim2d.search.Evaluation.of(0.14, -0.5, 1e-3)), List.of(0.14, 0.2), List.of(0.1, 3.0), plan);
-    run.writeState(state);
-    assertEquals(List.of(state), RunDirectory.readStates(run.folder()), "every part, bit for bit");
+    CheckpointSlots.write(run.folder(), state);
+    assertEquals(List.of(state), CheckpointSlots.states(run.folder()), "every part, bit for bit");
 
     // Format 1 (before the search kept its own part): the engine's best is the restart's.
     Path slot = run.file("state/restart-2.1.json");
@@ -288,7 +288,7 @@ class RunDirectoryTest {
     ((com.fasterxml.jackson.databind.node.ObjectNode) tree.get("restart")).remove(List.of("best", "recent",
         "transform", "plan", "causes"));
     Files.writeString(slot, tree.toString());
-    var old = RunDirectory.readStates(run.folder()).get(0);
+    var old = CheckpointSlots.states(run.folder()).get(0);
     assertEquals(new org.swim2d.search.RestartState(2, 77, 6, cma.snapshot(), 1, 1), old);
     assertEquals(cma.bestValue(), old.best().evaluation().value());
     assertEquals(null, old.plan(), "planned by the settings, as then");

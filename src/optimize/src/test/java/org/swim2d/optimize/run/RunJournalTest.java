@@ -44,12 +44,12 @@ class RunJournalTest {
     assertSame(broken, thrown);
     journal.abort(thrown);
 
-    RunInfo info = RunDirectory.readRunInfo(folder.folder());
+    RunInfo info = RunJson.read(folder.folder());
     assertEquals(RunOutcome.INTERRUPTED, info.outcome().status(), "not running: the process gave up");
     assertTrue(info.outcome().interrupted());
     assertEquals(2, info.outcome().restarts().get(0).generations(), "how far it got: its last checkpoint");
     assertEquals(18, info.outcome().evaluations());
-    assertEquals(2, RunDirectory.readStates(folder.folder()).get(0).engine().iteration(),
+    assertEquals(2, CheckpointSlots.states(folder.folder()).get(0).engine().iteration(),
         "the checkpoint stays for --resume");
   }
 
@@ -75,7 +75,7 @@ class RunJournalTest {
     assertTrue(thrown.getMessage().contains("cannot write the checkpoint"), thrown.getMessage());
     assertTrue(journal.abort(thrown), "run.json written");
     assertEquals(0, thrown.getSuppressed().length, "the writer's failure is not added to itself");
-    assertEquals(RunOutcome.INTERRUPTED, RunDirectory.readRunInfo(folder.folder()).outcome().status());
+    assertEquals(RunOutcome.INTERRUPTED, RunJson.read(folder.folder()).outcome().status());
 
     // Nothing can be written any more (the folder itself gone, a file in its place): abort says run.json was not.
     RunDirectory gone = RunDirectory.create(dir.resolve("gone"));
