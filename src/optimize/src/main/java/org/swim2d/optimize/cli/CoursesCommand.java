@@ -78,6 +78,16 @@ final class CoursesCommand implements Callable<Integer> {
       description = "The factor of the time limits, >= 1 (default: the experiment's, else 1.5).")
   Double slack;
 
+  @Option(names = "--lookahead", paramLabel = "M",
+      description = "Lookahead distance Delta of the line-of-sight law, m, > 0 (default: follow's: the parameter "
+          + "file's '# lookahead:' line, else the character's steering section, else 1).")
+  Double lookahead;
+
+  @Option(names = "--lead", paramLabel = "RAD",
+      description = "Largest pitch error the follower asks of the balance layer, rad, in (0, pi] (default: "
+          + "follow's).")
+  Double lead;
+
   @Option(names = "--push", paramLabel = "T,JX,JY",
       description = "Push the swimmer on every course: (JX, JY) N s on its root at T s (before every course's "
           + "last limit).")
@@ -138,8 +148,11 @@ final class CoursesCommand implements Callable<Integer> {
     Evaluator evaluator = new Evaluator(replay.character(), disturbed, replay.settings());
     double[] x = replay.params().toArray();
     EvaluateCommand.bodyPlan(replay.character(), replay.params(), replay.file());
-    FollowCommand.requireGains(replay.character(), replay.params(), replay.file());
-    SteeringGains gains = RecordedGains.of(replay.params(), replay.file(), evaluator.gains(x));
+    if (lookahead == null && lead == null) {
+      FollowCommand.requireGains(replay.character(), replay.params(), replay.file());
+    }
+    SteeringGains gains = FollowCommand.gains(RecordedGains.of(replay.params(), replay.file(), evaluator.gains(x)),
+        lookahead, lead);
     List<Row> rows = new ArrayList<>();
     for (PathSpec p : paths) {
       rows.add(new Row(p, CourseRun.run(evaluator, x, p, gains, p.lastLimit())));

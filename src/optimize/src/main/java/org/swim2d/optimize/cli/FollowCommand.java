@@ -374,6 +374,11 @@ final class FollowCommand implements Callable<Integer> {
 
   /** The options' gains over the ones the parameter file records. */
   private SteeringGains gains(SteeringGains recorded) {
+    return gains(recorded, lookahead, lead);
+  }
+
+  /** {@code --lookahead} and {@code --lead} (each null when not given) over {@code recorded}, checked. */
+  static SteeringGains gains(SteeringGains recorded, Double lookahead, Double lead) {
     double d = recorded.lookahead();
     double l = recorded.lead();
     if (lookahead != null) {

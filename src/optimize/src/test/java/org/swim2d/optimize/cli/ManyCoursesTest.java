@@ -118,6 +118,28 @@ class ManyCoursesTest {
   }
 
   @Test
+  void coursesTakesGainsOverTheFilesAndSteersAStraightStrokeWithThem() throws IOException {
+    String[] args = {"courses", resource("minnow.json"), resource("minnow_course.csv"), "--seed", "11", "--count",
+        "2", "--speed", "0.5", "--json"};
+    JsonNode recorded = JSON.readTree(Cli.run(args).out());
+    List<String> given = new java.util.ArrayList<>(List.of(args));
+    given.addAll(List.of("--lookahead", "2", "--lead", "0.5"));
+    JsonNode j = JSON.readTree(Cli.run(given.toArray(new String[0])).out());
+    assertEquals(2, j.get("lookahead").asDouble(), 0);
+    assertEquals(0.5, j.get("lead").asDouble(), 0);
+    assertNotEquals(recorded.get("lead").asDouble(), j.get("lead").asDouble());
+    assertNotEquals(recorded.get("courses").get(0).get("work").asDouble(),
+        j.get("courses").get(0).get("work").asDouble(), "other gains, another course as swum");
+    Path straight = tmp.resolve("straight.csv");
+    Files.writeString(straight, Files.readString(Path.of(resource("minnow_course.csv")))
+        .replaceAll("(?m)^# (lookahead|lead):.*\\n", ""));
+    Cli.Run r = Cli.run("courses", resource("minnow.json"), straight.toString(), "--seed", "11", "--count", "1",
+        "--speed", "0.5", "--lookahead", "1", "--lead", "2", "--json");
+    assertEquals(0, r.status(), "gains given: a file that records none is steered with them: " + r);
+    assertEquals(2, JSON.readTree(r.out()).get("lead").asDouble(), 0);
+  }
+
+  @Test
   void aPushOrACurrentChangesTheCourse() throws IOException {
     String[] base = {"follow", resource("minnow.json"), resource("minnow_course.csv"), "--path",
         FollowCommandTest.course(), "--json"};
@@ -154,7 +176,8 @@ class ManyCoursesTest {
         List.of("follow", minnow, straight.toString(), "--path", course),
         List.of("courses", minnow, params, "--seed", "1", "--count", "0", "--speed", "0.5"),
         List.of("courses", minnow, params, "--seed", "1", "--count", "3"),
-        List.of("courses", minnow, params, "--seed", "1", "--speed", "0.5", "--push", "500,0,1"));
+        List.of("courses", minnow, params, "--seed", "1", "--speed", "0.5", "--push", "500,0,1"),
+        List.of("courses", minnow, params, "--seed", "1", "--speed", "0.5", "--lead", "4"));
     List<String> expected = List.of(
         "swim-optimize: --push: at 130 s is not within the episode's 120 s",
         "swim-optimize: --push must be 3 finite numbers T,JX,JY: when (s) and the impulse (N s), was 5,0",
@@ -165,7 +188,8 @@ class ManyCoursesTest {
         "swim-optimize: --count must be in [1, 1000], was 0",
         "swim-optimize: --speed: needed: experiment default gives no speed for the time limits (\"within\": "
             + "{\"speed\": ..})",
-        "swim-optimize: --push: at 500 s is not within course random1.1's 43 s");
+        "swim-optimize: --push: at 500 s is not within course random1.1's 43 s",
+        "swim-optimize: --lead must be in (0, pi], was 4");
     for (int i = 0; i < cases.size(); i++) {
       Cli.Run r = Cli.run(cases.get(i).toArray(new String[0]));
       assertEquals(2, r.status(), r.toString());
