@@ -3,6 +3,7 @@ package org.swim2d.bench;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import org.swim2d.control.Episode;
@@ -15,13 +16,15 @@ import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.ParameterFile;
+import org.swim2d.physics.FluidModel;
 import org.swim2d.physics.WorldSettings;
 
 /**
  * The convergence study of docs/physics.md ("Convergence"): strokes replayed over step rates, sub-steps and solver
  * iterations, each in its experiment's own fluid, one line per stroke and world.
  *
- * <p>Usage: {@code Convergence WORLD,WORLD,... SUBJECT...} where a world is {@code hz:substeps[:velocity:position]}
+ * <p>Usage: {@code Convergence [--model=MODEL] WORLD,WORLD,... SUBJECT...} (MODEL: the fluid model to replay in,
+ * paper or hydrodynamic; default each experiment's own) where a world is {@code hz:substeps[:velocity:position]}
  * (e.g. {@code 60:1:8:3}, {@code 60:8}) and a subject {@code character[/experiment]=params.csv}. Output lines:
  * {@code character experiment hz substeps physicsHz vel pos blown meanSpeed work objective held req=value(ok|NO)...
  * ms}, a course's waypoints as their reach times (s). Work is the joints' mechanical work over the episode (the work measure's sum, J); a course's episode ends at
@@ -42,6 +45,11 @@ public final class Convergence {
 
   public static void main(String[] args) {
     Path root = Paths.get(System.getProperty("swim2d.root", "")).toAbsolutePath().normalize();
+    FluidModel model = null;
+    if (args.length > 0 && args[0].startsWith("--model=")) {
+      model = FluidModel.valueOf(args[0].substring("--model=".length()).toUpperCase(Locale.ROOT));
+      args = Arrays.copyOfRange(args, 1, args.length);
+    }
     List<WorldSettings> worlds = new ArrayList<>();
     for (String w : args[0].split(",")) {
       String[] f = w.split(":");
@@ -61,6 +69,9 @@ public final class Convergence {
       double[] x = ParameterFile.read(root.resolve(sub[1]), c.layout()).toArray();
       for (WorldSettings w : worlds) {
         EpisodeSettings s = EpisodeSettings.of(e).withWorld(w);
+        if (model != null) {
+          s = s.withFluid(s.fluid().withModel(model));
+        }
         WorkSum work = new WorkSum();
         long t0 = System.nanoTime();
         EpisodeResult r = new Evaluator(c, e, s).evaluate(x, e.seconds(), List.of(work));

@@ -64,7 +64,20 @@ public final class FluidController {
   private double[] addedMass = new double[6 * 8];
   private double[] damping = new double[9 * 8]; // -dF/d(v, w) of drag, friction and lift, 3 x 3 row-major
   private double[] before = new double[3 * 8];
+  // integrateAddedMass's scratch per body: the velocity the world step left, the implicit one, K^-1 (3 x 3).
+  private double[] raw = new double[3 * 8];
+  private double[] solved = new double[3 * 8];
+  private double[] inverseK = new double[9 * 8];
+  private double[] startCos = new double[8]; // each body's orientation at apply(), the step's start
+  private double[] startSin = new double[8];
+  private final JointProjection joints = new JointProjection();
   private boolean addedMassPending;
+  // lendAddedMass: per body the mass and rotational inertia lent for the step, and the body's own, given back after.
+  private double[] lentMass = new double[8];
+  private double[] lentInertia = new double[8];
+  private float[] savedMass = new float[8];
+  private float[] savedInertia = new float[8];
+  private boolean massLent;
   private final Vec2 velocity = new Vec2();
 
   public FluidController(FluidParams params) {
@@ -106,6 +119,15 @@ public final class FluidController {
       addedMass = Arrays.copyOf(addedMass, 6 * bodies.length);
       damping = Arrays.copyOf(damping, 9 * bodies.length);
       before = Arrays.copyOf(before, 3 * bodies.length);
+      raw = Arrays.copyOf(raw, 3 * bodies.length);
+      solved = Arrays.copyOf(solved, 3 * bodies.length);
+      inverseK = Arrays.copyOf(inverseK, 9 * bodies.length);
+      startCos = Arrays.copyOf(startCos, bodies.length);
+      startSin = Arrays.copyOf(startSin, bodies.length);
+      lentMass = Arrays.copyOf(lentMass, bodies.length);
+      lentInertia = Arrays.copyOf(lentInertia, bodies.length);
+      savedMass = Arrays.copyOf(savedMass, bodies.length);
+      savedInertia = Arrays.copyOf(savedInertia, bodies.length);
     }
     bodies[bodyCount++] = body;
     // Reserve the records for the worst case of every registered fixture wet, so apply() never grows them.
@@ -158,6 +180,8 @@ public final class FluidController {
       if (hydrodynamic) {
         Arrays.fill(addedMass, 6 * b, 6 * b + 6, 0);
         Arrays.fill(damping, 9 * b, 9 * b + 9, 0);
+        lentMass[b] = 0;
+        lentInertia[b] = 0;
       }
       if (body.getType() != BodyType.DYNAMIC || !body.isActive()) {
         continue;
@@ -166,6 +190,8 @@ public final class FluidController {
         before[3 * b] = body.getLinearVelocity().x;
         before[3 * b + 1] = body.getLinearVelocity().y;
         before[3 * b + 2] = body.getAngularVelocity();
+        startCos[b] = body.getTransform().q.c;
+        startSin[b] = body.getTransform().q.s;
       }
       Vec2 g = body.getWorld().getGravity();
       double gravity = Math.sqrt((double) g.x * g.x + (double) g.y * g.y);
@@ -177,75 +203,186 @@ public final class FluidController {
   }
 
   /**
-   * The hydrodynamic model's added mass, after the world step that followed {@link #apply()} (a no-op otherwise).
-   * The step moved each body as if it had only its own mass M = diag(m, m, I); with the fluid's added mass A
-   * (about the centre of mass, from apply()) the same impulse changes the velocity by
-   * {@code dv = (M + A)^-1 M dv_step}. This sets that velocity and moves the body by dt times the difference, so a
-   * free body takes exactly the semi-implicit Euler step of mass M + A. Being implicit in the added mass it is
-   * stable however light the body is against the water it carries (the explicit form, F = -A a with last step's
-   * a, diverges once A exceeds M). Joints see the correction one step late, as a velocity error JBox2D's solver
-   * removes in the next step.
+   * The hydrodynamic model, just before the world step that follows {@link #apply()} (a no-op otherwise): lends each
+   * body the isotropic part of its added mass and damping for the step, so that JBox2D's joint solver and integrator
+   * see it (section 12, "On a jointed body"): the mass m + m_e with m_e the smaller eigenvalue of the translational
+   * block of A + dt D, the rotational inertia I + I_e with I_e the rotational entry less its coupling to translation
+   * (the Schur complement), and a force m_e |g| upwards so that the weight stays m g. {@link #integrateAddedMass}
+   * gives the real mass back after the step and treats the rest of A + dt D, now small against the lent mass.
+   */
+  public void lendAddedMass(double dt) {
+    if (!addedMassPending) {
+      return;
+    }
+    for (int b = 0; b < bodyCount; b++) {
+      Body body = bodies[b];
+      lentMass[b] = 0;
+      lentInertia[b] = 0;
+      double m = body.m_mass;
+      double inertia = body.m_I;
+      if (body.getType() != BodyType.DYNAMIC || !body.isActive() || !(m > 0) || !(inertia > 0)) {
+        continue;
+      }
+      int t = 6 * b;
+      int d = 9 * b;
+      double sxx = addedMass[t] + dt * damping[d];
+      double syy = addedMass[t + 2] + dt * damping[d + 4];
+      double sxy = addedMass[t + 1] + dt * 0.5 * (damping[d + 1] + damping[d + 3]);
+      double sxw = addedMass[t + 3] + dt * 0.5 * (damping[d + 2] + damping[d + 6]);
+      double syw = addedMass[t + 4] + dt * 0.5 * (damping[d + 5] + damping[d + 7]);
+      double sww = addedMass[t + 5] + dt * damping[d + 8];
+      double half = 0.5 * (sxx - syy);
+      double me = Math.max(0, 0.5 * (sxx + syy) - Math.sqrt(half * half + sxy * sxy));
+      double det = sxx * syy - sxy * sxy;
+      double coupling = det > 0 ? (syy * sxw * sxw - 2 * sxy * sxw * syw + sxx * syw * syw) / det : 0;
+      double ie = Math.max(0, sww - coupling);
+      if (me == 0 && ie == 0) {
+        continue;
+      }
+      lentMass[b] = me;
+      lentInertia[b] = ie;
+      body.m_mass = (float) (m + me);
+      body.m_invMass = 1 / body.m_mass;
+      body.m_I = (float) (inertia + ie);
+      body.m_invI = 1 / body.m_I;
+      lentMass[b] = body.m_mass - (float) m; // what the step really used
+      lentInertia[b] = body.m_I - (float) inertia;
+      savedMass[b] = (float) m;
+      savedInertia[b] = (float) inertia;
+      Vec2 g = body.getWorld().getGravity();
+      force.set((float) (-lentMass[b] * g.x), (float) (-lentMass[b] * g.y));
+      body.applyForceToCenter(force);
+    }
+    massLent = true;
+  }
+
+  /** Gives back the mass {@link #lendAddedMass} lent. */
+  private void returnAddedMass() {
+    if (!massLent) {
+      return;
+    }
+    massLent = false;
+    for (int b = 0; b < bodyCount; b++) {
+      if (lentMass[b] != 0 || lentInertia[b] != 0) {
+        Body body = bodies[b];
+        body.m_mass = savedMass[b];
+        body.m_invMass = 1 / savedMass[b];
+        body.m_I = savedInertia[b];
+        body.m_invI = 1 / savedInertia[b];
+      }
+    }
+  }
+
+  /**
+   * The hydrodynamic model's added mass and damping, after the world step that followed {@link #apply()} (a no-op
+   * otherwise). The step moved each body as if it had only its own mass M = diag(m, m, I); with the fluid's added
+   * mass A (about the centre of mass, from apply()) and the drag's damping D the same impulse changes the velocity by
+   * {@code dv = (M + A + dt D)^-1 M dv_step}. Being implicit in the added mass this is stable however light the body
+   * is against the water it carries (the explicit form, F = -A a with last step's a, diverges once A exceeds M). On
+   * a jointed body the joints' impulses are solved again with those masses ({@link JointProjection}), so the chain
+   * takes the implicit step as a whole. Each body is then moved by dt times the change of its velocity.
    */
   public void integrateAddedMass(double dt) {
     if (!addedMassPending) {
       return;
     }
     addedMassPending = false;
+    returnAddedMass();
+    boolean any = false;
+    for (int b = 0; b < bodyCount; b++) {
+      any |= implicitVelocity(b, dt);
+    }
+    if (!any) {
+      return;
+    }
+    joints.project(bodies, bodyCount, inverseK, solved, raw, startCos, startSin, dt);
     for (int b = 0; b < bodyCount; b++) {
       Body body = bodies[b];
-      int t = 6 * b;
-      int d = 9 * b;
-      if (body.getType() != BodyType.DYNAMIC || !body.isActive()
-          || addedMass[t] + addedMass[t + 2] + addedMass[t + 5] + damping[d] + damping[d + 4] + damping[d + 8] == 0) {
+      int v = 3 * b;
+      if (solved[v] == raw[v] && solved[v + 1] == raw[v + 1] && solved[v + 2] == raw[v + 2]) {
         continue;
       }
-      double m = body.getMass();
-      double inertia = body.m_I; // about the centre of mass
-      if (!(m > 0) || !(inertia > 0)) {
-        continue;
-      }
-      Vec2 linear = body.getLinearVelocity();
-      double rawX = linear.x;
-      double rawY = linear.y;
-      double rawW = body.getAngularVelocity();
-      double rx = m * (rawX - before[3 * b]);
-      double ry = m * (rawY - before[3 * b + 1]);
-      double rw = inertia * (rawW - before[3 * b + 2]);
-      // K = M + A + dt D (D need not be symmetric: lift), solved by Cramer's rule.
-      double k00 = m + addedMass[t] + dt * damping[d];
-      double k01 = addedMass[t + 1] + dt * damping[d + 1];
-      double k02 = addedMass[t + 3] + dt * damping[d + 2];
-      double k10 = addedMass[t + 1] + dt * damping[d + 3];
-      double k11 = m + addedMass[t + 2] + dt * damping[d + 4];
-      double k12 = addedMass[t + 4] + dt * damping[d + 5];
-      double k20 = addedMass[t + 3] + dt * damping[d + 6];
-      double k21 = addedMass[t + 4] + dt * damping[d + 7];
-      double k22 = inertia + addedMass[t + 5] + dt * damping[d + 8];
-      double c00 = k11 * k22 - k12 * k21;
-      double c01 = k12 * k20 - k10 * k22;
-      double c02 = k10 * k21 - k11 * k20;
-      double det = k00 * c00 + k01 * c01 + k02 * c02;
-      if (!(Math.abs(det) > 0)) {
-        continue;
-      }
-      double dx = (rx * c00 + ry * (k02 * k21 - k01 * k22) + rw * (k01 * k12 - k02 * k11)) / det;
-      double dy = (rx * c01 + ry * (k00 * k22 - k02 * k20) + rw * (k02 * k10 - k00 * k12)) / det;
-      double dw = (rx * c02 + ry * (k01 * k20 - k00 * k21) + rw * (k00 * k11 - k01 * k10)) / det;
-      double newX = before[3 * b] + dx;
-      double newY = before[3 * b + 1] + dy;
-      double newW = before[3 * b + 2] + dw;
       // Move the centre and angle in the sweep and the transform with them (setTransform would also re-query the
       // broad phase, which allocates; the next world step synchronizes the fixtures' boxes).
       Sweep sweep = body.m_sweep;
-      sweep.c.set((float) (sweep.c.x + dt * (newX - rawX)), (float) (sweep.c.y + dt * (newY - rawY)));
-      sweep.a = (float) (sweep.a + dt * (newW - rawW));
+      sweep.c.set((float) (sweep.c.x + dt * (solved[v] - raw[v])),
+          (float) (sweep.c.y + dt * (solved[v + 1] - raw[v + 1])));
+      sweep.a = (float) (sweep.a + dt * (solved[v + 2] - raw[v + 2]));
       sweep.c0.set(sweep.c);
       sweep.a0 = sweep.a;
       body.synchronizeTransform();
-      velocity.set((float) newX, (float) newY);
+      velocity.set((float) solved[v], (float) solved[v + 1]);
       body.setLinearVelocity(velocity);
-      body.setAngularVelocity((float) newW);
+      body.setAngularVelocity((float) solved[v + 2]);
     }
+  }
+
+  /**
+   * Body b's velocity after the step (raw), its implicit velocity alone (solved) and the inverse of its K =
+   * M + A + dt D (inverseK; a body the fluid leaves alone keeps its velocity and the inverse of M, an immovable one
+   * zeros). True if the velocity changed.
+   */
+  private boolean implicitVelocity(int b, double dt) {
+    Body body = bodies[b];
+    int v = 3 * b;
+    int n = 9 * b;
+    Vec2 linear = body.getLinearVelocity();
+    raw[v] = linear.x;
+    raw[v + 1] = linear.y;
+    raw[v + 2] = body.getAngularVelocity();
+    solved[v] = raw[v];
+    solved[v + 1] = raw[v + 1];
+    solved[v + 2] = raw[v + 2];
+    Arrays.fill(inverseK, n, n + 9, 0);
+    double m = body.getMass();
+    double inertia = body.m_I; // about the centre of mass
+    if (body.getType() != BodyType.DYNAMIC || !body.isActive() || !(m > 0) || !(inertia > 0)) {
+      return false;
+    }
+    inverseK[n] = 1 / m;
+    inverseK[n + 4] = 1 / m;
+    inverseK[n + 8] = 1 / inertia;
+    int t = 6 * b;
+    int d = 9 * b;
+    if (addedMass[t] + addedMass[t + 2] + addedMass[t + 5] + damping[d] + damping[d + 4] + damping[d + 8] == 0) {
+      return false;
+    }
+    // The step's impulse, with the mass it moved the body with (its own plus what was lent).
+    double stepMass = m + lentMass[b];
+    double rx = stepMass * (raw[v] - before[v]);
+    double ry = stepMass * (raw[v + 1] - before[v + 1]);
+    double rw = (inertia + lentInertia[b]) * (raw[v + 2] - before[v + 2]);
+    // K = M + A + dt D (D need not be symmetric: lift), inverted by its cofactors.
+    double k00 = m + addedMass[t] + dt * damping[d];
+    double k01 = addedMass[t + 1] + dt * damping[d + 1];
+    double k02 = addedMass[t + 3] + dt * damping[d + 2];
+    double k10 = addedMass[t + 1] + dt * damping[d + 3];
+    double k11 = m + addedMass[t + 2] + dt * damping[d + 4];
+    double k12 = addedMass[t + 4] + dt * damping[d + 5];
+    double k20 = addedMass[t + 3] + dt * damping[d + 6];
+    double k21 = addedMass[t + 4] + dt * damping[d + 7];
+    double k22 = inertia + addedMass[t + 5] + dt * damping[d + 8];
+    double c00 = k11 * k22 - k12 * k21;
+    double c01 = k12 * k20 - k10 * k22;
+    double c02 = k10 * k21 - k11 * k20;
+    double det = k00 * c00 + k01 * c01 + k02 * c02;
+    if (!(Math.abs(det) > 0)) {
+      return false;
+    }
+    double inv = 1 / det;
+    inverseK[n] = c00 * inv;
+    inverseK[n + 1] = (k02 * k21 - k01 * k22) * inv;
+    inverseK[n + 2] = (k01 * k12 - k02 * k11) * inv;
+    inverseK[n + 3] = c01 * inv;
+    inverseK[n + 4] = (k00 * k22 - k02 * k20) * inv;
+    inverseK[n + 5] = (k02 * k10 - k00 * k12) * inv;
+    inverseK[n + 6] = c02 * inv;
+    inverseK[n + 7] = (k01 * k20 - k00 * k21) * inv;
+    inverseK[n + 8] = (k00 * k11 - k01 * k10) * inv;
+    solved[v] = before[v] + inverseK[n] * rx + inverseK[n + 1] * ry + inverseK[n + 2] * rw;
+    solved[v + 1] = before[v + 1] + inverseK[n + 3] * rx + inverseK[n + 4] * ry + inverseK[n + 5] * rw;
+    solved[v + 2] = before[v + 2] + inverseK[n + 6] * rx + inverseK[n + 7] * ry + inverseK[n + 8] * rw;
+    return true;
   }
 
   /**

@@ -158,6 +158,7 @@ public final class SwimWorld {
     world.setAllowSleep(s.allowSleep());
     world.setWarmStarting(s.warmStarting());
     world.setContinuousPhysics(s.continuousCollision());
+    fluid.lendAddedMass(physicsDt); // the hydrodynamic model's added mass, seen by the joint solver; not the paper's
     world.step((float) physicsDt, s.velocityIterations(), s.positionIterations());
     fluid.integrateAddedMass(physicsDt); // the hydrodynamic model's implicit added mass; nothing in the paper's
     steps++;

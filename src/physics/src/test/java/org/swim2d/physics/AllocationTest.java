@@ -68,11 +68,13 @@ class AllocationTest {
     for (int k = 0; k < 90; k++) {
       scene.step();
     }
-    // The forces and the implicit added mass (the world step between them is JBox2D's).
+    // The forces, the added mass lent for the step and the implicit step over the hinged paddle (the world step
+    // between them is JBox2D's).
     FluidController f = w.fluid();
     Runnable thousandSteps = () -> {
       for (int i = 0; i < 1000; i++) {
         f.apply();
+        f.lendAddedMass(1 / 60.0);
         f.integrateAddedMass(1 / 60.0);
       }
     };
