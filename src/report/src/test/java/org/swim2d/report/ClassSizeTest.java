@@ -26,8 +26,6 @@ class ClassSizeTest {
   static final List<String> PACKAGES = List.of("org/swim2d/gui/ui", "org/swim2d/optimize/run");
   /** Longer before the rule: each may not grow; split it and take it off. */
   static final Map<String, Integer> STILL_LONGER = Map.of(
-      "ControlsPanel.java", 401,
-      "OptimizePanel.java", 360,
       "EvaluationRecord.java", 379,
       "RunJournal.java", 335,
       "RunRecord.java", 334);

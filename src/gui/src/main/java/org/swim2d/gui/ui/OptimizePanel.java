@@ -3,6 +3,7 @@ package org.swim2d.gui.ui;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.atomic.AtomicBoolean;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
@@ -15,11 +16,8 @@ import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.gui.optimize.OptimizationJob;
 import org.swim2d.gui.optimize.SearchSetup;
-import org.swim2d.gui.scene.CameraHint;
-import org.swim2d.gui.scene.LoadedScene;
 import org.swim2d.gui.scene.Scene;
 import org.swim2d.gui.scene.SceneLoader;
-import org.swim2d.gui.scene.ScenePart;
 import org.swim2d.gui.scene.SceneRegistry;
 import org.swim2d.optimize.setting.SettingValues;
 import org.swim2d.search.GenerationStats;
@@ -31,12 +29,8 @@ import org.swim2d.search.SearchSettings;
  * {@code swim-optimize} does, and the run then opens as a scene.
  */
 public final class OptimizePanel extends Section {
-  /** Least time between two replays of a new best, ms (early improvements come many a second). */
-  static final int REPLAY_EVERY_MS = 1000;
-  /** Simulated seconds a replayed candidate swims before a newer best replaces it. */
-  static final double REPLAY_SECONDS = 3;
-
   private final SwimApp app;
+  private final BestReplay best;
   private final JComboBox<String> experiments = new JComboBox<>();
   // the search rows of the command line's table (bounds, default, help), each a control
   private final SearchControls search = new SearchControls(this::settingsChanged);
@@ -57,18 +51,15 @@ public final class OptimizePanel extends Section {
   /** The status line when the settings are accepted: idle, or how the last run ended. */
   private String lastLine = "idle";
   private OptimizationJob job;
-  private Scene replayScene;
-  private double[] pendingBest;
-  private double pendingCost;
-  private double bestCost = Double.NaN;
-  private long lastReplay;
-  private final List<GenerationStats> dirty = new ArrayList<>();
+  /** Set by the search's thread when a generation completes; the chart redraws on the next refresh. */
+  private final AtomicBoolean newRows = new AtomicBoolean();
 
   public OptimizePanel(SwimApp app) {
     super("Optimize");
     this.app = app;
+    this.best = new BestReplay(app);
     experiments.setFocusable(false);
-    add(row2("Experiment", experiments), "The experiment of the current character to optimize (cost weights, "
+    add(labelled("Experiment", experiments), "The experiment of the current character to optimize (cost weights, "
         + "goals, episode length, iterations)");
     experiments.addActionListener(e -> experimentChanged());
     add(search, "The command line's search options: a ticked box is an option given, the others show the "
@@ -91,13 +82,6 @@ public final class OptimizePanel extends Section {
     sceneChanged();
   }
 
-  private static javax.swing.JPanel row2(String label, java.awt.Component c) {
-    javax.swing.JPanel p = new javax.swing.JPanel(new java.awt.BorderLayout(6, 0));
-    p.add(new JLabel(label), java.awt.BorderLayout.WEST);
-    p.add(c, java.awt.BorderLayout.CENTER);
-    return p;
-  }
-
   public OptimizationJob job() {
     return job;
   }
@@ -113,7 +97,7 @@ public final class OptimizePanel extends Section {
   }
 
   private void sceneChanged() {
-    if (replayScene != null && !app.scene().equals(replayScene) && job != null && job.running()) {
+    if (best.scene() != null && !app.scene().equals(best.scene()) && job != null && job.running()) {
       replay.setSelected(false); // the user picked another scene: leave it alone
     }
     var parts = app.simulation().scene().parts();
@@ -200,10 +184,6 @@ public final class OptimizePanel extends Section {
     return problem;
   }
 
-  private boolean running() {
-    return job != null && job.running();
-  }
-
   /** Starts an optimization of the current character and the chosen experiment. */
   public void start() {
     if (character == null || busy || problem != null) {
@@ -222,15 +202,9 @@ public final class OptimizePanel extends Section {
     job = j;
     busy = true;
     status.setForeground(null);
-    bestCost = Double.NaN;
-    pendingBest = null;
-    lastReplay = 0;
-    synchronized (dirty) {
-      dirty.clear();
-    }
+    newRows.set(false);
     String name = character.runName(e);
-    replayScene = Scene.of("optimizing " + name, "", List.of(new ScenePart(character.id(), e.name(), null, null)),
-        CameraHint.DEFAULT);
+    best.begin(j.character(), j.experiment(), name);
     replay.setSelected(true);
     app.playback().setLoop(true);
     status.setText("starting " + name + " (seed " + j.settings().seed() + ")");
@@ -240,14 +214,12 @@ public final class OptimizePanel extends Section {
     j.start(new OptimizationJob.Listener() {
       @Override
       public void generation(GenerationStats stats) {
-        synchronized (dirty) {
-          dirty.add(stats);
-        }
+        newRows.set(true);
       }
 
       @Override
       public void improved(int restart, double cost, double[] x) {
-        SwingUtilities.invokeLater(() -> offer(cost, x));
+        SwingUtilities.invokeLater(() -> best.offer(cost, x));
       }
 
       @Override
@@ -274,59 +246,24 @@ public final class OptimizePanel extends Section {
     }
   }
 
-  private void offer(double cost, double[] x) {
-    if (Double.isNaN(bestCost) || cost < bestCost) {
-      bestCost = cost;
-      pendingBest = x;
-      pendingCost = cost;
-    }
-  }
-
   private void refresh() {
     if (job == null) {
       return;
     }
-    boolean changed;
-    synchronized (dirty) {
-      changed = !dirty.isEmpty();
-      dirty.clear();
-    }
-    if (changed) {
+    if (newRows.getAndSet(false)) {
       List<GenerationStats> rows = job.history();
       chart.show(rows, character.id() + " " + job.experiment().name() + ", seed " + job.settings().seed());
       GenerationStats last = rows.get(rows.size() - 1);
       long evaluations = rows.stream().collect(java.util.stream.Collectors.toMap(GenerationStats::restart,
           GenerationStats::evaluations, Math::max)).values().stream().mapToLong(Long::longValue).sum();
       String line = String.format(Locale.ROOT, "restart %d gen %d/%d, %d evals, best %.6g", last.restart(),
-          last.generation(), job.settings().iterations(), evaluations, bestCost);
+          last.generation(), job.settings().iterations(), evaluations, best.bestCost());
       status.setText(line);
       app.statusLine().set("optimizing: " + line);
     }
-    long now = System.currentTimeMillis();
-    if (pendingBest != null && replay.isSelected() && now - lastReplay >= REPLAY_EVERY_MS && replayDue()) {
-      showBest(pendingBest, pendingCost);
-      pendingBest = null;
-      lastReplay = now;
+    if (replay.isSelected()) {
+      best.showIfDue(System.currentTimeMillis());
     }
-  }
-
-  /**
-   * A new best replaces the replay once the shown one has swum {@link #REPLAY_SECONDS} (or its whole episode), so
-   * each candidate is seen long enough to judge it, however fast improvements come.
-   */
-  private boolean replayDue() {
-    if (!app.scene().equals(replayScene)) {
-      return true;
-    }
-    var sim = app.simulation();
-    return sim.pastEnd() || sim.episode().time() >= Math.min(REPLAY_SECONDS, sim.episodeSeconds());
-  }
-
-  private void showBest(double[] x, double cost) {
-    ExperimentSpec e = job.experiment();
-    LoadedScene.Part part = new LoadedScene.Part(job.character(), e, x,
-        String.format(Locale.ROOT, "best so far, cost %.6g", cost), org.swim2d.gui.scene.Palette.character(0));
-    app.show(new LoadedScene(replayScene, List.of(part)), replayScene);
   }
 
   private void done(OptimizationJob.Outcome outcome) {

@@ -1,5 +1,6 @@
 package org.swim2d.gui.ui;
 
+import java.awt.BorderLayout;
 import java.awt.Component;
 import java.awt.Dimension;
 import java.awt.FlowLayout;
@@ -8,6 +9,7 @@ import javax.swing.BorderFactory;
 import javax.swing.Box;
 import javax.swing.BoxLayout;
 import javax.swing.JComponent;
+import javax.swing.JLabel;
 import javax.swing.JPanel;
 
 /**
@@ -54,6 +56,14 @@ class Section extends JPanel {
       p.add(c);
     }
     add(p, null);
+    return p;
+  }
+
+  /** A label and a component that takes the rest of the row. */
+  static JPanel labelled(String label, Component c) {
+    JPanel p = new JPanel(new BorderLayout(6, 0));
+    p.add(new JLabel(label), BorderLayout.WEST);
+    p.add(c, BorderLayout.CENTER);
     return p;
   }
 
