@@ -27,7 +27,6 @@ class ClassSizeTest {
   /** Longer before the rule: each may not grow; split it and take it off. */
   static final Map<String, Integer> STILL_LONGER = Map.of(
       "EvaluationRecord.java", 379,
-      "RunJournal.java", 335,
       "RunRecord.java", 334);
 
   @Test

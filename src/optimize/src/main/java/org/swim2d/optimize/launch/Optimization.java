@@ -33,6 +33,7 @@ import org.swim2d.optimize.replay.Statistics;
 import org.swim2d.optimize.run.CheckpointSlots;
 import org.swim2d.optimize.run.ExperimentSearch;
 import org.swim2d.optimize.run.FirstFeasible;
+import org.swim2d.optimize.run.ResumedHistory;
 import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
 import org.swim2d.optimize.run.RunJournal;
@@ -192,7 +193,7 @@ public final class Optimization {
     ResumePoint point = new ResumePoint(completed, states);
     Map<Integer, String> historySums = new java.util.HashMap<>();
     saved.forEach(st -> historySums.put(st.state().restart(), st.history()));
-    RunJournal.checkHistory(dir, history, point, historySums);
+    ResumedHistory.check(dir, history, point, historySums);
     try {
       ExperimentSearch.search(new Evaluator(character, experiment, episode), s).check(point);
     } catch (IllegalArgumentException e) {

@@ -1,7 +1,8 @@
 package org.swim2d.optimize.run;
 
+import static org.swim2d.optimize.run.ResumedHistory.sorted;
+
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
@@ -76,7 +77,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     this.clock = RunTimes.start();
     this.before = before;
     this.done = new ArrayList<>(resume.completed());
-    this.rows = new ArrayList<>(kept(history, resume));
+    this.rows = new ArrayList<>(ResumedHistory.kept(history, resume));
     this.constrained = record.experiment().hasGoals();
     this.identity = record.identity();
     for (GenerationStats g : sorted(rows)) {
@@ -101,49 +102,6 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     writeRunInfo(RunOutcome.RUNNING, false);
     this.log = dir.openHistory(sorted(rows), constrained);
     this.checkpoints = new CheckpointWriter(dir);
-  }
-
-  /** The rows a resume keeps: all rows of completed restarts, the others' up to their checkpoint's generation. */
-  static List<GenerationStats> kept(List<GenerationStats> history, ResumePoint resume) {
-    Map<Integer, Long> upTo = new TreeMap<>();
-    resume.completed().forEach(r -> upTo.put(r.restart(), Long.MAX_VALUE));
-    resume.interrupted().forEach(s -> upTo.put(s.restart(), s.engine().iteration()));
-    return history.stream().filter(g -> g.generation() <= upTo.getOrDefault(g.restart(), -1L)).toList();
-  }
-
-  /**
-   * Refuses to resume from a history.csv whose kept rows are not those the run wrote: the completed restarts'
-   * rows must have the sum run.json recorded, and an interrupted restart's rows up to its checkpoint the sum its
-   * state file holds (either check is skipped for a file written before the sums were kept).
-   *
-   * @param historySums each interrupted restart's sum from its state file (null or absent: not checked)
-   * @throws InputException naming history.csv and what to do
-   */
-  public static void checkHistory(java.nio.file.Path folder, List<GenerationStats> history, ResumePoint resume,
-      Map<Integer, String> historySums) {
-    List<GenerationStats> kept = sorted(kept(history, resume));
-    java.nio.file.Path file = folder.resolve(RunDirectory.HISTORY);
-    String recorded = RunJson.historyDigest(folder);
-    if (recorded != null && !resume.completed().isEmpty()) {
-      Map<Integer, String> sums = new TreeMap<>();
-      for (RestartResult r : resume.completed()) {
-        sums.put(r.restart(), Digests.rows(kept.stream().filter(g -> g.restart() == r.restart()).toList()));
-      }
-      if (!Digests.completed(sums).equals(recorded)) {
-        throw new org.swim2d.control.base.InputException(file + ": damaged: the rows of the completed restarts are not "
-            + "those run.json recorded, so the run cannot be resumed to the same result (start a new run)");
-      }
-    }
-    for (RestartState s : resume.interrupted()) {
-      String sum = historySums.get(s.restart());
-      List<GenerationStats> mine = kept.stream().filter(g -> g.restart() == s.restart()).toList();
-      if (sum != null && !sum.equals(Digests.rows(mine))) {
-        throw new org.swim2d.control.base.InputException(file + ": damaged: the rows of restart " + s.restart()
-            + " are not those its checkpoint came after: remove " + folder.resolve(RunDirectory.STATE)
-            .resolve("restart-" + s.restart() + ".*.json") + " and --resume again to run it from its seed to the "
-            + "same result (completed restarts are kept)");
-      }
-    }
   }
 
   @Override
@@ -325,11 +283,5 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     return new RestartResult(s.restart(), s.seed(), s.population(), s.best().evaluation().value(), s.best().x(),
         s.best().evaluation().constraints(), Math.max(1, e.evaluations()), (int) e.iteration(), s.penalised(),
         s.undefined(), StopReason.INTERRUPTED, List.of(), s.causes());
-  }
-
-  private static List<GenerationStats> sorted(List<GenerationStats> rows) {
-    return rows.stream()
-        .sorted(Comparator.comparingInt(GenerationStats::restart).thenComparingInt(GenerationStats::generation))
-        .toList();
   }
 }
