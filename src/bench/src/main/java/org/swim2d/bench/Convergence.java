@@ -17,6 +17,7 @@ import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.physics.FluidModel;
+import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
 /**
@@ -24,9 +25,10 @@ import org.swim2d.physics.WorldSettings;
  * iterations, each in its experiment's own fluid, one line per stroke and world.
  *
  * <p>Usage: {@code Convergence [--model=MODEL] WORLD,WORLD,... SUBJECT...} (MODEL: the fluid model to replay in,
- * paper or hydrodynamic; default each experiment's own) where a world is {@code hz:substeps[:velocity:position]}
+ * paper or hydrodynamic; default each experiment's own) where a world is
+ * {@code hz:substeps[:velocity:position][:explicit|implicit]}
  * (e.g. {@code 60:1:8:3}, {@code 60:8}) and a subject {@code character[/experiment]=params.csv}. Output lines:
- * {@code character experiment hz substeps physicsHz vel pos blown meanSpeed work objective held req=value(ok|NO)...
+ * {@code character experiment hz substeps physicsHz vel pos integration blown meanSpeed work objective held req=value(ok|NO)...
  * ms}, a course's waypoints as their reach times (s). Work is the joints' mechanical work over the episode (the work measure's sum, J); a course's episode ends at
  * its last waypoint, as the evaluator runs it.
  */
@@ -55,7 +57,11 @@ public final class Convergence {
       String[] f = w.split(":");
       WorldSettings s = WorldSettings.defaults().withHz(Double.parseDouble(f[0]))
           .withSubsteps(Integer.parseInt(f[1]));
-      if (f.length > 2) {
+      int n = f.length;
+      if (n > 2 && !Character.isDigit(f[n - 1].charAt(0))) {
+        s = s.withIntegration(Integration.of(f[--n]));
+      }
+      if (n > 2) {
         s = s.withVelocityIterations(Integer.parseInt(f[2])).withPositionIterations(Integer.parseInt(f[3]));
       }
       worlds.add(s);
@@ -77,8 +83,8 @@ public final class Convergence {
         EpisodeResult r = new Evaluator(c, e, s).evaluate(x, e.seconds(), List.of(work));
         long ms = (System.nanoTime() - t0) / 1_000_000;
         StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
-            "%s %s %s %d %s %d %d %s %.4f %.2f %.4f %s", c.id(), e.name(), num(w.hz()), w.substeps(),
-            num(w.physicsHz()), w.velocityIterations(), w.positionIterations(), r.blownUp() ? "BLOWN" : "ok",
+            "%s %s %s %d %s %d %d %s %s %.4f %.2f %.4f %s", c.id(), e.name(), num(w.hz()), w.substeps(),
+            num(w.physicsHz()), w.velocityIterations(), w.positionIterations(), w.integration().key(), r.blownUp() ? "BLOWN:" + r.blowUp() : "ok",
             r.meanSpeed(), work.work, r.goals().isEmpty() ? Double.NaN : r.goals().objectiveValue(),
             r.goals().isEmpty() ? "-" : r.goals().success() ? "HOLD" : "FAIL"));
         int waypoint = 0;

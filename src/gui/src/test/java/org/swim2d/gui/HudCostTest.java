@@ -240,7 +240,7 @@ class HudCostTest {
   void theHudSaysWhyTheSimulationBlewUp() throws Exception {
     Path file = TestFiles.paths().params().resolve("eelCourse.csv");
     // The window replays the file in the world it records (60 Hz, one physics step), where it rides the cap.
-    TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "eelCourse", file.toString(), "--substeps", "1", "--json");
+    TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "eelCourse", file.toString(), "--substeps", "1", "--integration", "explicit", "--json");
     JsonNode expected = new ObjectMapper().readTree(cli.out());
     assertEquals("cap", expected.get("blow_up").asText(), cli.out());
     SwimApp app = new SwimApp(new SceneRegistry(TestFiles.paths()));
@@ -267,7 +267,7 @@ class HudCostTest {
     Path file = TestFiles.paths().params().resolve("fishGaitCourse.csv");
     // The window replays a file in the world it records (fishGaitCourse.csv: 60 Hz, one physics step), so evaluate
     // does.
-    TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "fishGaitCourse", file.toString(), "--substeps", "1",
+    TestFiles.Run cli = TestFiles.swimOptimize("evaluate", "fishGaitCourse", file.toString(), "--substeps", "1", "--integration", "explicit",
         "--json");
     assertEquals(0, cli.status(), cli.err());
     JsonNode expected = new ObjectMapper().readTree(cli.out());

@@ -42,6 +42,6 @@ public final class TestSwimmers {
     return chain("{\"name\": \"default\", \"seconds\": 3, \"settle\": 1, \"fluid\": {\"dragExponent\": 2},"
         + " \"requirements\": {\"speed\": {\"atLeast\": 0.08}, \"pitch\": {\"atMost\": 0.5}},"
         + " \"objective\": {\"minimize\": \"work\"}, \"search\": {\"maxEvaluations\": " + budget + "},"
-        + " \"world\": {\"substeps\": 1}}");
+        + " \"world\": {\"substeps\": 1, \"integration\": \"explicit\"}}");
   }
 }

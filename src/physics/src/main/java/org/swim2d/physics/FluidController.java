@@ -78,6 +78,13 @@ public final class FluidController {
   private float[] savedMass = new float[8];
   private float[] savedInertia = new float[8];
   private boolean massLent;
+  private boolean implicitDrag; // Integration.IMPLICIT: the paper's drag integrated by linearised backward Euler
+  private double step; // the physics step h of the implicit drag, s
+  private double dragX; // the body's drag of this apply() as a force at its centre of mass and a torque about it
+  private double dragY;
+  private double dragTorque;
+  private final double[] system = new double[9]; // K of a 3 x 3 solve, row-major
+  private final double[] solution = new double[3];
   private final Vec2 velocity = new Vec2();
 
   public FluidController(FluidParams params) {
@@ -91,6 +98,65 @@ public final class FluidController {
   /** Replaces the fluid; takes effect at the next {@link #apply()} (the GUI changes it live). */
   public void setParams(FluidParams p) {
     params = Objects.requireNonNull(p, "params");
+  }
+
+  /**
+   * How the paper's drag is integrated over a physics step of {@code h} seconds (the hydrodynamic model's forces are
+   * always integrated implicitly, {@link #integrateAddedMass}); takes effect at the next {@link #apply()}.
+   */
+  public void setIntegration(Integration integration, double h) {
+    if (!(h > 0) || !Double.isFinite(h)) {
+      throw new IllegalArgumentException("the physics step must be finite and > 0, but was " + h);
+    }
+    implicitDrag = Objects.requireNonNull(integration, "integration") == Integration.IMPLICIT;
+    step = h;
+  }
+
+  /**
+   * {@link Integration#IMPLICIT}: replaces body {@code b}'s drag F (as a force at the centre and a torque) by
+   * {@code M (M + h D)^-1 F}, D = -dF/d(v, w) its damping, so that the world step's velocity change of a free body,
+   * {@code h M^-1 F'}, is the linearised backward Euler step {@code (M + h D) dv = h F}: stable for any h (the drag
+   * cannot reverse the body's motion in one step, which the explicit step's {@code h D / M} of order 1 does to a
+   * light fin at 60 Hz) and first order like the explicit one. The joints then solve the step with that force, so a
+   * chain stays together; a body in a chain is damped as if alone (the chain's inertia would let it take more), an
+   * error of order h that vanishes with the step like the explicit step's.
+   */
+  private void implicitDrag(Body body, int b) {
+    double m = body.getMass();
+    double inertia = body.m_I;
+    int d = 9 * b;
+    if (!(m > 0) || !(inertia > 0) || damping[d] + damping[d + 4] + damping[d + 8] == 0) {
+      return;
+    }
+    double h = step;
+    double[] k = system;
+    for (int i = 0; i < 9; i++) {
+      k[i] = h * damping[d + i];
+    }
+    k[0] += m;
+    k[4] += m;
+    k[8] += inertia;
+    if (!solve3(k, dragX, dragY, dragTorque, solution)) {
+      return;
+    }
+    force.set((float) (m * solution[0] - dragX), (float) (m * solution[1] - dragY));
+    body.applyForceToCenter(force);
+    body.applyTorque((float) (inertia * solution[2] - dragTorque));
+  }
+
+  /** Solves K x = r for a 3 x 3 K (row-major) by Cramer's rule; false if K is singular. */
+  private static boolean solve3(double[] k, double r0, double r1, double r2, double[] x) {
+    double c00 = k[4] * k[8] - k[5] * k[7];
+    double c01 = k[5] * k[6] - k[3] * k[8];
+    double c02 = k[3] * k[7] - k[4] * k[6];
+    double det = k[0] * c00 + k[1] * c01 + k[2] * c02;
+    if (!(Math.abs(det) > 0)) {
+      return false;
+    }
+    x[0] = (r0 * c00 + r1 * (k[2] * k[7] - k[1] * k[8]) + r2 * (k[1] * k[5] - k[2] * k[4])) / det;
+    x[1] = (r0 * c01 + r1 * (k[0] * k[8] - k[2] * k[6]) + r2 * (k[2] * k[3] - k[0] * k[5])) / det;
+    x[2] = (r0 * c02 + r1 * (k[1] * k[6] - k[0] * k[7]) + r2 * (k[0] * k[4] - k[1] * k[3])) / det;
+    return true;
   }
 
   /**
@@ -169,6 +235,7 @@ public final class FluidController {
   public void apply() {
     FluidParams fluid = params; // one consistent fluid for the whole step
     boolean hydrodynamic = fluid.model() == FluidModel.HYDRODYNAMIC;
+    boolean implicit = !hydrodynamic && implicitDrag;
     pieces.clear();
     drag.clear();
     lift.clear();
@@ -177,7 +244,7 @@ public final class FluidController {
     double cosStall = hydrodynamic ? StrictMath.cos(fluid.stallAngle()) : 1;
     for (int b = 0; b < bodyCount; b++) {
       Body body = bodies[b];
-      if (hydrodynamic) {
+      if (hydrodynamic || implicit) {
         Arrays.fill(addedMass, 6 * b, 6 * b + 6, 0);
         Arrays.fill(damping, 9 * b, 9 * b + 9, 0);
         lentMass[b] = 0;
@@ -195,8 +262,14 @@ public final class FluidController {
       }
       Vec2 g = body.getWorld().getGravity();
       double gravity = Math.sqrt((double) g.x * g.x + (double) g.y * g.y);
+      dragX = 0;
+      dragY = 0;
+      dragTorque = 0;
       for (Fixture f = body.getFixtureList(); f != null; f = f.getNext()) {
         applyToFixture(body, b, f, fluid, gravity, sinStall, cosStall);
+      }
+      if (implicit) {
+        implicitDrag(body, b);
       }
     }
     addedMassPending = hydrodynamic;
@@ -467,7 +540,7 @@ public final class FluidController {
       }
     } else {
       for (int i = 0; i + 1 < m; i++) {
-        edgeForces(body, i, fluid);
+        edgeForces(body, index, i, fluid);
       }
     }
 
@@ -489,7 +562,7 @@ public final class FluidController {
    * Drag and lift on submerged edge a -> b, chain points i and i + 1 (counter-clockwise, so (e_y, -e_x) points out
    * of the body).
    */
-  private void edgeForces(Body body, int i, FluidParams fluid) {
+  private void edgeForces(Body body, int index, int i, FluidParams fluid) {
     double ax = chainX[i];
     double ay = chainY[i];
     double bx = chainX[i + 1];
@@ -502,8 +575,8 @@ public final class FluidController {
     }
     double nx = ey / length;
     double ny = -ex / length;
-    edgeSample(body, ax, ay, velocityX[i], velocityY[i], ex, ey, length, nx, ny, fluid);
-    edgeSample(body, bx, by, velocityX[i + 1], velocityY[i + 1], ex, ey, length, nx, ny, fluid);
+    edgeSample(body, index, ax, ay, velocityX[i], velocityY[i], ex, ey, length, nx, ny, fluid);
+    edgeSample(body, index, bx, by, velocityX[i + 1], velocityY[i + 1], ex, ey, length, nx, ny, fluid);
   }
 
   /** The hydrodynamic model's pressure drag and skin friction on submerged edge i -> i + 1. */
@@ -530,7 +603,7 @@ public final class FluidController {
    * One end (weight 1/2) of a submerged edge e with unit outward normal n, at world point p moving at v relative
    * to the fluid.
    */
-  private void edgeSample(Body body, double px, double py, double vx, double vy, double ex, double ey,
+  private void edgeSample(Body body, int index, double px, double py, double vx, double vy, double ex, double ey,
                           double length, double nx, double ny, FluidParams fluid) {
     double normalSpeed = vx * nx + vy * ny;
     if (!(normalSpeed > 0)) {
@@ -550,6 +623,14 @@ public final class FluidController {
     body.applyForce(force, point);
     if (recording) {
       drag.add(sx, sy, fx, fy);
+    }
+    if (implicitDrag) {
+      // dF/dv = -p |F| / (v.n) n n^T, L_perp held (it depends on v's direction only, so this is exact along v).
+      Hydrodynamics.addDamping(body, px, py, p * dragMagnitude / normalSpeed, nx, ny, damping, 9 * index);
+      Vec2 center = body.getWorldCenter();
+      dragX += fx;
+      dragY += fy;
+      dragTorque += (px - center.x) * fy - (py - center.y) * fx;
     }
 
     if (fluid.liftCoefficient() > 0) {

@@ -212,7 +212,7 @@ final class Hydrodynamics {
    * Adds the damping {@code c d d^T} of a force at p (dF/dv_p = -c d d^T, d a unit vector) to a body's 3 x 3
    * damping about its centre of mass, {@code J_p^T c d d^T J_p} with v_p = J_p (v, w).
    */
-  private static void addDamping(Body body, double px, double py, double c, double dx, double dy, double[] damping,
+  static void addDamping(Body body, double px, double py, double c, double dx, double dy, double[] damping,
                                  int at) {
     addJacobian(body, px, py, px, py, c * dx * dx, c * dx * dy, c * dy * dx, c * dy * dy, damping, at);
   }

@@ -89,6 +89,7 @@ public final class SwimWorld {
     world.setAllowSleep(s.allowSleep());
     world.setWarmStarting(s.warmStarting());
     world.setContinuousPhysics(s.continuousCollision());
+    fluid.setIntegration(s.integration(), physicsDt);
   }
 
   /** The control step, s: what a controller and an observer see (dt of the settings). */

@@ -19,9 +19,11 @@ package org.swim2d.physics;
  * @param gravityY           vertical gravity, m/s^2 (negative = down)
  * @param substeps           physics steps per control step, 1 to {@link #MAX_SUBSTEPS}, with {@code hz * substeps}
  *     at most {@link #MAX_PHYSICS_HZ}
+ * @param integration        how a physics step integrates the paper's drag (the original's: explicit)
  */
 public record WorldSettings(double hz, int velocityIterations, int positionIterations, boolean warmStarting,
-                            boolean continuousCollision, boolean allowSleep, double gravityY, int substeps) {
+                            boolean continuousCollision, boolean allowSleep, double gravityY, int substeps,
+                            Integration integration) {
   /** Most physics steps per control step. */
   public static final int MAX_SUBSTEPS = 100;
   /** Highest physics rate, steps per second: beyond it an episode of minutes takes hours. */
@@ -47,6 +49,14 @@ public record WorldSettings(double hz, int velocityIterations, int positionItera
       throw new IllegalArgumentException("the physics rate hz x substeps must be at most " + (int) MAX_PHYSICS_HZ
           + " Hz, but was " + hz + " x " + substeps);
     }
+    java.util.Objects.requireNonNull(integration, "integration");
+  }
+
+  /** The original's explicit drag. */
+  public WorldSettings(double hz, int velocityIterations, int positionIterations, boolean warmStarting,
+      boolean continuousCollision, boolean allowSleep, double gravityY, int substeps) {
+    this(hz, velocityIterations, positionIterations, warmStarting, continuousCollision, allowSleep, gravityY, substeps,
+        Integration.EXPLICIT);
   }
 
   /** One physics step per control step. */
@@ -56,7 +66,7 @@ public record WorldSettings(double hz, int velocityIterations, int positionItera
   }
 
   public static WorldSettings defaults() {
-    return new WorldSettings(60, 8, 3, true, true, true, -10, 1);
+    return new WorldSettings(60, 8, 3, true, true, true, -10, 1, Integration.EXPLICIT);
   }
 
   /** Control step in seconds, 1 / hz. */
@@ -76,41 +86,46 @@ public record WorldSettings(double hz, int velocityIterations, int positionItera
 
   public WorldSettings withHz(double h) {
     return new WorldSettings(h, velocityIterations, positionIterations, warmStarting, continuousCollision,
-        allowSleep, gravityY, substeps);
+        allowSleep, gravityY, substeps, integration);
   }
 
   public WorldSettings withVelocityIterations(int n) {
     return new WorldSettings(hz, n, positionIterations, warmStarting, continuousCollision, allowSleep, gravityY,
-        substeps);
+        substeps, integration);
   }
 
   public WorldSettings withPositionIterations(int n) {
     return new WorldSettings(hz, velocityIterations, n, warmStarting, continuousCollision, allowSleep, gravityY,
-        substeps);
+        substeps, integration);
   }
 
   public WorldSettings withWarmStarting(boolean on) {
     return new WorldSettings(hz, velocityIterations, positionIterations, on, continuousCollision, allowSleep,
-        gravityY, substeps);
+        gravityY, substeps, integration);
   }
 
   public WorldSettings withContinuousCollision(boolean on) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, on, allowSleep, gravityY,
-        substeps);
+        substeps, integration);
   }
 
   public WorldSettings withAllowSleep(boolean on) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision, on,
-        gravityY, substeps);
+        gravityY, substeps, integration);
   }
 
   public WorldSettings withGravityY(double g) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision,
-        allowSleep, g, substeps);
+        allowSleep, g, substeps, integration);
   }
 
   public WorldSettings withSubsteps(int n) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision,
-        allowSleep, gravityY, n);
+        allowSleep, gravityY, n, integration);
+  }
+
+  public WorldSettings withIntegration(Integration i) {
+    return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision,
+        allowSleep, gravityY, substeps, i);
   }
 }

@@ -27,6 +27,8 @@ import org.swim2d.control.spec.Waypoint;
 import org.swim2d.control.spec.WorldSpec;
 import org.swim2d.physics.FluidModel;
 import org.swim2d.physics.FluidSetting;
+import org.swim2d.control.base.Messages;
+import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
 /**
@@ -48,7 +50,8 @@ final class ExperimentReader {
   private static final Set<String> FLUID = FluidSetting.options().stream().map(FluidSetting::key)
       .collect(java.util.stream.Collectors.toUnmodifiableSet());
   private static final Set<String> SET_POINT = Set.of("pitch", "depth");
-  private static final Set<String> WORLD = Set.of("hz", "substeps", "velocityIterations", "positionIterations");
+  private static final Set<String> WORLD = Set.of("hz", "substeps", "velocityIterations", "positionIterations",
+      "integration");
   /** The most constraint-solver iterations per physics step a file may ask for (JBox2D's defaults are 8 and 3). */
   static final int MAX_SOLVER_ITERATIONS = 1000;
   private static final Set<String> OBJECTIVE = Set.of("minimize", "maximize");
@@ -227,8 +230,17 @@ final class ExperimentReader {
             + substeps);
       }
     }
+    Integration integration = null;
+    if (w.has("integration")) {
+      String key = w.text("integration");
+      try {
+        integration = Integration.of(key);
+      } catch (IllegalArgumentException e) {
+        throw w.get("integration").error("must be \"explicit\" or \"implicit\", was " + Messages.value(key));
+      }
+    }
     WorldSpec spec = new WorldSpec(hz, substeps, w.integer("velocityIterations", 0, 1, MAX_SOLVER_ITERATIONS),
-        w.integer("positionIterations", -1, 0, MAX_SOLVER_ITERATIONS));
+        w.integer("positionIterations", -1, 0, MAX_SOLVER_ITERATIONS), integration);
     double control = Double.isNaN(hz) ? WorldSettings.defaults().hz() : hz;
     int n = substeps == 0 ? 1 : substeps;
     if (control * n > WorldSettings.MAX_PHYSICS_HZ) {

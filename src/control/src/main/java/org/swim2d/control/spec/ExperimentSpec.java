@@ -7,6 +7,7 @@ import java.util.Map;
 import java.util.Objects;
 import org.swim2d.control.base.SetPoint;
 import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
 /**
@@ -105,6 +106,11 @@ public record ExperimentSpec(
    * fewest at which halving the physics step changes the gallery's speeds and work by at most 3 %.
    */
   public static final int GOALS_SUBSTEPS = 16;
+  /**
+   * How a physics step of an experiment of requirements integrates the paper's drag (docs/physics.md, "Convergence"):
+   * implicitly, stable on the light parts whose explicit drag overshoots.
+   */
+  public static final Integration GOALS_INTEGRATION = Integration.IMPLICIT;
   /** The most generations of a restart (the command line's --iterations bound). */
   public static final int MAX_ITERATIONS = 10_000_000;
   /** The largest population (the search's own bound). */
@@ -221,12 +227,13 @@ public record ExperimentSpec(
   /**
    * How the world of this experiment steps when no option says otherwise: for an experiment of eq.-9 weights the
    * original's ({@link WorldSettings#defaults()}: 60 Hz, one physics step, 8/3 iterations), bit for bit; for one of
-   * requirements {@link #GOALS_SUBSTEPS} physics steps per control step; then the keys of its {@code "world"}.
+   * requirements {@link #GOALS_SUBSTEPS} physics steps per control step and the {@link #GOALS_INTEGRATION} drag; then
+   * the keys of its {@code "world"}.
    */
   public WorldSettings world() {
     WorldSettings base = WorldSettings.defaults();
     if (hasGoals()) {
-      base = base.withSubsteps(GOALS_SUBSTEPS);
+      base = base.withSubsteps(GOALS_SUBSTEPS).withIntegration(GOALS_INTEGRATION);
     }
     return stepping.over(base);
   }

@@ -2,11 +2,12 @@ package org.swim2d.control.spec;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
 /**
  * An experiment's own stepping, {@code "world": {"hz": .., "substeps": .., "velocityIterations": ..,
- * "positionIterations": ..}}: each key it gives replaces that value of the experiment's default world ({@link
+ * "positionIterations": .., "integration": "explicit" | "implicit"}}: each key it gives replaces that value of the experiment's default world ({@link
  * ExperimentSpec#world()}), each it leaves out keeps it; a command-line option ({@code --hz}, {@code --substeps}) in
  * turn replaces the experiment's value. NaN or 0 = not given.
  *
@@ -14,10 +15,12 @@ import org.swim2d.physics.WorldSettings;
  * @param substeps physics steps per control step (0: not given)
  * @param velocityIterations the solver's velocity iterations per physics step (0: not given)
  * @param positionIterations the solver's position iterations per physics step (-1: not given)
+ * @param integration how a physics step integrates the paper's drag (null: not given)
  */
-public record WorldSpec(double hz, int substeps, int velocityIterations, int positionIterations) {
+public record WorldSpec(double hz, int substeps, int velocityIterations, int positionIterations,
+                        Integration integration) {
   /** No key given: the experiment's default world. */
-  public static final WorldSpec NONE = new WorldSpec(Double.NaN, 0, 0, -1);
+  public static final WorldSpec NONE = new WorldSpec(Double.NaN, 0, 0, -1, null);
 
   /** True if no key is given. */
   public boolean isEmpty() {
@@ -39,12 +42,15 @@ public record WorldSpec(double hz, int substeps, int velocityIterations, int pos
     if (positionIterations >= 0) {
       w = w.withPositionIterations(positionIterations);
     }
+    if (integration != null) {
+      w = w.withIntegration(integration);
+    }
     return w;
   }
 
   /** The given keys and values, as the file names them (empty if none). */
-  public Map<String, Number> given() {
-    Map<String, Number> m = new LinkedHashMap<>();
+  public Map<String, Object> given() {
+    Map<String, Object> m = new LinkedHashMap<>();
     if (!Double.isNaN(hz)) {
       m.put("hz", hz);
     }
@@ -56,6 +62,9 @@ public record WorldSpec(double hz, int substeps, int velocityIterations, int pos
     }
     if (positionIterations >= 0) {
       m.put("positionIterations", positionIterations);
+    }
+    if (integration != null) {
+      m.put("integration", integration.key());
     }
     return m;
   }

@@ -57,7 +57,8 @@ public record LiveSettings(FluidParams fluid, WorldSettings world, Set<Legacy> l
   public LiveSettings adopt(LoadedScene loaded) {
     EpisodeSettings rec = loaded.recorded();
     if (rec != null && !rec.equals(EpisodeSettings.defaults())) {
-      return new LiveSettings(rec.fluid(), world.withHz(rec.world().hz()).withSubsteps(rec.world().substeps()),
+      return new LiveSettings(rec.fluid(), world.withHz(rec.world().hz()).withSubsteps(rec.world().substeps())
+          .withIntegration(rec.world().integration()),
           rec.legacy(), rec);
     }
     FluidParams f = fluid;
@@ -69,7 +70,8 @@ public record LiveSettings(FluidParams fluid, WorldSettings world, Set<Legacy> l
         f = own.fluid();
         ref = ref.withFluid(own.fluid());
       }
-      w = w.withSubsteps(own.world().substeps()); // sub-stepped for requirements, one step for eq. 9
+      // sub-stepped with the implicit drag for requirements, one explicit step for eq. 9
+      w = w.withSubsteps(own.world().substeps()).withIntegration(own.world().integration());
       if (!own.world().equals(WorldSettings.defaults())) {
         w = w.withHz(own.world().hz()).withVelocityIterations(own.world().velocityIterations())
             .withPositionIterations(own.world().positionIterations());

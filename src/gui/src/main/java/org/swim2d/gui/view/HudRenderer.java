@@ -7,6 +7,7 @@ import java.awt.Graphics2D;
 import java.awt.geom.RoundRectangle2D;
 import java.util.ArrayList;
 import java.util.List;
+import org.swim2d.physics.Integration;
 import org.swim2d.control.Episode;
 import org.swim2d.control.StrokeMetrics;
 import org.swim2d.control.Swimmer;
@@ -235,7 +236,8 @@ public final class HudRenderer {
     List<Line> lines = new ArrayList<>();
     int n = e.world().substeps(); // the physics rate is the control rate times the sub-steps
     lines.add(new Line(String.format("%.1f fps   %d Hz", ov.fps(), Math.round(1 / e.dt()))
-        + (n > 1 ? " x " + n + " substeps" : ""), Palette.TEXT));
+        + (n > 1 ? " x " + n + " substeps" : "")
+        + (e.world().settings().integration() == Integration.IMPLICIT ? ", implicit drag" : ""), Palette.TEXT));
     lines.add(new Line(String.format("bodies %d  contacts %d  joints %d  proxies %d", w.getBodyCount(),
         w.getContactCount(), w.getJointCount(), w.getProxyCount()), Palette.TEXT));
     HudState h = sim.hud();

@@ -444,6 +444,7 @@ final class FollowCommand implements Callable<Integer> {
     m.put("fluid", RunRecord.fluidMap(d.hasCurrent() ? Evaluator.current(settings.fluid(), d) : settings.fluid()));
     m.put("hz", settings.world().hz());
     m.put("substeps", settings.world().substeps());
+    m.put("integration", settings.world().integration().key());
     m.put("disturbance", d.isNone() ? null : RunRecord.disturbanceMap(d));
     return m;
   }

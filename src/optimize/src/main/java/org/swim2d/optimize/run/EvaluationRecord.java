@@ -61,6 +61,8 @@ import org.swim2d.physics.FluidSetting;
  * @param fluid the fluid the episode ran in (null only in a file of an older version without it)
  * @param hz control steps per second
  * @param substeps physics steps per control step (1 in a record written before sub-steps existed)
+ * @param integration how the physics step integrated the drag, {@code explicit} or {@code implicit} (explicit in
+ *     a record written before it was a setting)
  * @param goals the requirements and objective as measured ({@link GoalResult#NONE}: an experiment of eq.-9 weights)
  * @param body an optimized body's slots and totals, or null for a character without a morphology
  * @param stroke the stroke's power per kg and kinematics ({@link StrokeMetrics#NONE} in a file without them)
@@ -70,7 +72,7 @@ public record EvaluationRecord(String character, String experiment, String param
     double meanSpeed, double finalX,
     double netSpeed, double finalY, double finalAngle, double maxAbsAngleDeviation, double minWindowSpeed2s,
     double maxDepth, double energy, List<String> legacy, FluidParams fluid, double hz, int substeps,
-    GoalResult goals, Body body, StrokeMetrics stroke) {
+    String integration, GoalResult goals, Body body, StrokeMetrics stroke) {
   private static final ObjectMapper JSON = new ObjectMapper().disable(SerializationFeature.INDENT_OUTPUT);
 
   /**
@@ -125,7 +127,7 @@ public record EvaluationRecord(String character, String experiment, String param
         simulated > 0 ? r.finalX() / simulated : Double.NaN, r.finalY(), r.finalAngle(), r.maxAbsAngleDeviation(),
         r.minWindowSpeed2s(), r.maxDepth(), r.energy(),
         settings.legacy().stream().sorted().map(Legacy::id).toList(), settings.fluid(), settings.world().hz(),
-        settings.world().substeps(), r.goals(),
+        settings.world().substeps(), settings.world().integration().key(), r.goals(),
         plan != null && character.morphology().active() ? Body.of(character, plan) : null, r.stroke());
   }
 
@@ -162,6 +164,7 @@ public record EvaluationRecord(String character, String experiment, String param
     m.put("fluid", fluid == null ? null : RunRecord.fluidMap(fluid));
     m.put("hz", hz);
     m.put("substeps", substeps);
+    m.put("integration", integration);
     if (!goals.isEmpty()) {
       m.putAll(goalsMap(goals, blownUp));
     }
@@ -320,7 +323,8 @@ public record EvaluationRecord(String character, String experiment, String param
         terms, num(n, "seconds"), n.path("steps").asLong(0), n.path("blown_up").asBoolean(false),
         text(n, "blow_up"), text(n, "blow_up_tolerated"), num(n, "mean_speed"), num(n, "final_x"), num(n, "net_speed"), num(n, "final_y"), num(n, "final_angle"),
         num(n, "max_abs_angle_deviation"), num(n, "min_window_speed_2s"), num(n, "max_depth"), num(n, "energy"),
-        legacy, fluid, num(n, "hz"), n.path("substeps").asInt(1), goals, body, stroke(n));
+        legacy, fluid, num(n, "hz"), n.path("substeps").asInt(1),
+        n.path("integration").asText("explicit"), goals, body, stroke(n));
   }
 
   private static GoalResult goals(JsonNode n) {

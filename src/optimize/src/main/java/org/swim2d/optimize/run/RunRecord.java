@@ -19,6 +19,7 @@ import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 import org.swim2d.search.GenerationStats;
 import org.swim2d.search.SearchResult;
@@ -40,7 +41,7 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
 
   private static final Pattern FLUID = Pattern.compile(
       "density ([^,]+), drag ([^,]+), p ([^,]+), C_b ([^,]+), flow ([^,]+), lift ([^,]+), ([^ ]+) Hz"
-          + "(?: x (\\d+) substeps)?(?:, (\\w+): (.*))?");
+          + "(?: x (\\d+) substeps)?(?:, (implicit) drag)?(?:, (\\w+): (.*))?");
 
   /** The ID when {@code character} is the library's file of that ID, else the file's path. */
   public static String characterFile(CharacterSpec character, CharacterLibrary library) {
@@ -122,6 +123,7 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
     m.put("fluid", fluidMap(episode.fluid()));
     m.put("hz", episode.world().hz());
     m.put("substeps", episode.world().substeps());
+    m.put("integration", episode.world().integration().key());
     m.put("legacy", episode.legacy().stream().sorted().map(Legacy::id).toList());
     Map<String, Object> x = new LinkedHashMap<>();
     x.put("seconds", e.seconds());
@@ -256,6 +258,10 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
     // A run recorded before sub-steps existed ran one physics step per control step.
     int substeps = options.get("substeps") instanceof Number n ? n.intValue() : 1;
     WorldSettings world = WorldSettings.defaults().withHz(hz.doubleValue()).withSubsteps(substeps);
+    // ... and, before the integration was a setting, the original's explicit drag.
+    if (options.get("integration") instanceof String i) {
+      world = world.withIntegration(Integration.of(i));
+    }
     @SuppressWarnings("unchecked")
     List<String> legacy = (List<String>) options.get("legacy");
     return new EpisodeSettings(fluid, world, Legacy.parse(legacy == null ? "" : String.join(",", legacy)));
@@ -263,7 +269,8 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
 
   /**
    * params.csv's {@code # fluid:} line: {@code density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz}, with
-   * {@code x 8 substeps} after the rate when the world takes more than one physics step per control step.
+   * {@code x 8 substeps} after the rate when the world takes more than one physics step per control step and
+   * {@code , implicit drag} when it integrates the drag implicitly.
    */
   public static String describe(EpisodeSettings s) {
     FluidParams f = s.fluid();
@@ -272,6 +279,7 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
         + Numbers.format(f.flowVelocity()) + ", lift " + Numbers.format(f.liftCoefficient()) + ", "
         + Numbers.format(s.world().hz()) + " Hz"
         + (s.world().substeps() == 1 ? "" : " x " + s.world().substeps() + " substeps")
+        + (s.world().integration() == Integration.EXPLICIT ? "" : ", " + s.world().integration().key() + " drag")
         + (f.model() == FluidModel.PAPER ? "" : modelDescription(f));
   }
 
@@ -310,9 +318,12 @@ public record RunRecord(CharacterSpec character, ExperimentSpec experiment, Stri
         world = world.withSubsteps(Integer.parseInt(m.group(8)));
       }
       if (m.group(9) != null) {
+        world = world.withIntegration(Integration.of(m.group(9)));
+      }
+      if (m.group(10) != null) {
         try {
-          fluid = fluid.withModel(FluidModel.parse(m.group(9)));
-          for (String pair : m.group(10).split(", ")) {
+          fluid = fluid.withModel(FluidModel.parse(m.group(10)));
+          for (String pair : m.group(11).split(", ")) {
             String[] kv = pair.strip().split(" ");
             FluidSetting row = FluidSetting.ofKey(kv[0]);
             if (row == null || kv.length != 2) {

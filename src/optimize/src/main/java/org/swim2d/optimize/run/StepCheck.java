@@ -79,6 +79,7 @@ public record StepCheck(Evaluator nominal, Evaluator finer) implements Problem {
     m.put("checked", true);
     m.put("hz", w.hz());
     m.put("substeps", w.substeps());
+    m.put("integration", w.integration().key());
     m.put("physicsHz", w.physicsHz());
     m.put("holds", r.success());
     Map<String, Object> req = new LinkedHashMap<>();

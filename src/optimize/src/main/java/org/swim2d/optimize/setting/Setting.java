@@ -12,6 +12,7 @@ import org.swim2d.control.base.Legacy;
 import org.swim2d.control.base.Messages;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 import org.swim2d.physics.FluidModel;
 import org.swim2d.physics.FluidSetting;
@@ -111,6 +112,14 @@ public enum Setting {
       .byDefault("the experiment's: 1 for eq.-9 weights, " + ExperimentSpec.GOALS_SUBSTEPS + " for requirements")
       .apply((d, v) -> d.world = d.world.withSubsteps((Integer) v))
       .read(e -> Integer.toString(e.episode().world().substeps()))),
+  INTEGRATION(row("integration", "--integration", Kind.WORD, Group.EPISODE).label("explicit|implicit")
+      .example("implicit").help("How a physics step integrates the paper's drag: explicit (the original's forward "
+          + "Euler) or implicit (linearised backward Euler, stable at any step; docs/physics.md)")
+      .byDefault("the experiment's: explicit for eq.-9 weights, " + ExperimentSpec.GOALS_INTEGRATION.key()
+          + " for requirements")
+      .word(Setting::integration, Integration::of, Integration.class)
+      .apply((d, v) -> d.world = d.world.withIntegration((Integration) v))
+      .read(e -> e.episode().world().integration().key())),
   LEGACY(row("legacy", "--legacy", Kind.WORD, Group.EPISODE).label("SWITCHES").example("pd-sign")
       .help("Comma-separated legacy switches that put back defects of the original program, or 'all' ('list' "
           + "shows them)").byDefault("none")
@@ -414,6 +423,14 @@ public enum Setting {
     } catch (IllegalArgumentException e) {
       throw new InputException("expected one of [\"hansen\", \"original\", \"commons\"], was "
           + Messages.value(v.toString()));
+    }
+  }
+
+  private static String integration(JsonNode v) {
+    try {
+      return Integration.of(v.isTextual() ? v.asText() : "").key();
+    } catch (IllegalArgumentException e) {
+      throw new InputException("expected one of [\"explicit\", \"implicit\"], was " + Messages.value(v.toString()));
     }
   }
 

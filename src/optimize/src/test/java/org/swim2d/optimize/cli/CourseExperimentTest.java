@@ -85,7 +85,7 @@ class CourseExperimentTest {
 
   /**
    * docs/steering.md's thrifty strokes (the least work within the same limits), in the world they were optimized in
-   * (60 Hz, one physics step: {@code --substeps 1}): every waypoint in time, the replay's work the optimizer's
+   * (60 Hz, one physics step: {@code --substeps 1 --integration explicit}): every waypoint in time, the replay's work the optimizer's
    * recorded cost, a small fraction of the finish stroke's. At the converged default (docs/physics.md,
    * "Convergence") they miss a waypoint: they await re-optimization.
    */
@@ -93,7 +93,7 @@ class CourseExperimentTest {
   @CsvSource({"tadpoleGaitCourse, 25", "eelCourse, 15", "fishGaitCourse, 400"})
   void theThriftyStrokesSwimTheCourseOnLittleWork(String id, double atMost) throws IOException {
     java.nio.file.Path params = java.nio.file.Path.of(Cli.params(id + "_thrifty.csv"));
-    Cli.Run r = Cli.run("follow", id, "thrifty", params.toString(), "--substeps", "1", "--json");
+    Cli.Run r = Cli.run("follow", id, "thrifty", params.toString(), "--substeps", "1", "--integration", "explicit", "--json");
     assertEquals(0, r.status(), r.toString());
     JsonNode j = JSON.readTree(r.out());
     assertEquals(3, j.get("reached").asInt(), r.out());
@@ -105,7 +105,7 @@ class CourseExperimentTest {
     assertEquals(cost, j.get("work").asDouble(), 1e-9 * cost, r.out());
     assertTrue(cost <= atMost, id + ": " + cost);
     // follow's stroke is evaluate's: the same episode to the last waypoint, within the course's power bounds
-    JsonNode e = JSON.readTree(Cli.run("evaluate", id, "thrifty", params.toString(), "--substeps", "1", "--json")
+    JsonNode e = JSON.readTree(Cli.run("evaluate", id, "thrifty", params.toString(), "--substeps", "1", "--integration", "explicit", "--json")
         .out());
     assertEquals(e.get("stroke"), j.get("stroke"), r.out());
     assertEquals(e.get("requirements").get("power").get("value").asDouble(),
@@ -116,12 +116,12 @@ class CourseExperimentTest {
 
   /**
    * docs/steering.md's table: the shipped course characters reach every waypoint in time, at these steps, in the
-   * world their strokes were optimized in (60 Hz, one physics step: {@code --substeps 1}).
+   * world their strokes were optimized in (60 Hz, one physics step: {@code --substeps 1 --integration explicit}).
    */
   @ParameterizedTest(name = "{0}")
   @CsvSource({"fishGaitCourse, 882, 1476, 2941", "humanFlyGaitCourse, 716, 1285, 2105"})
   void theShippedCourseCharactersSwimTheCourseOfTheTable(String id, int s1, int s2, int s3) throws IOException {
-    Cli.Run r = Cli.run("follow", id, Cli.params(id + ".csv"), "--substeps", "1", "--json");
+    Cli.Run r = Cli.run("follow", id, Cli.params(id + ".csv"), "--substeps", "1", "--integration", "explicit", "--json");
     assertEquals(0, r.status(), r.toString());
     JsonNode j = JSON.readTree(r.out());
     assertEquals(3, j.get("reached").asInt(), r.out());
@@ -134,7 +134,7 @@ class CourseExperimentTest {
     }
     // Every waypoint in time; the finish strokes were optimized before the course had its power bounds (20 W/kg
     // mean, 100 W/kg peak: docs/authoring.md, "Plausible power"), which they break, and nothing else does.
-    Cli.Run e = Cli.run("evaluate", id, Cli.params(id + ".csv"), "--substeps", "1", "--json");
+    Cli.Run e = Cli.run("evaluate", id, Cli.params(id + ".csv"), "--substeps", "1", "--integration", "explicit", "--json");
     JsonNode ev = JSON.readTree(e.out());
     assertTrue(ev.get("requirements").get("waypoint3").get("holds").asBoolean(), e.out());
     java.util.List<String> unmet = new java.util.ArrayList<>();
@@ -149,21 +149,21 @@ class CourseExperimentTest {
 
   /**
    * The tadpole's and the eel's shipped course strokes blow up in the world they were optimized in (60 Hz, one
-   * physics step: {@code --substeps 1}): their smallest body (the tadpole's fin, the eel's tail tip) turns at JBox2D's
+   * physics step: {@code --substeps 1 --integration explicit}): their smallest body (the tadpole's fin, the eel's tail tip) turns at JBox2D's
    * rotation cap, pi/2 per step (docs/physics.md, "Blow-ups"); they are to be optimized again, and then go back into
    * the table above.
    */
   @ParameterizedTest(name = "{0}")
   @CsvSource({"tadpoleGaitCourse, 577", "eelCourse, 18"})
   void theTadpolesAndTheEelsCourseStrokesRideTheRotationCap(String id, int steps) throws IOException {
-    Cli.Run r = Cli.run("follow", id, Cli.params(id + ".csv"), "--substeps", "1", "--json");
+    Cli.Run r = Cli.run("follow", id, Cli.params(id + ".csv"), "--substeps", "1", "--integration", "explicit", "--json");
     assertEquals(0, r.status(), r.toString());
     JsonNode j = JSON.readTree(r.out());
     assertTrue(j.get("blown_up").asBoolean(), r.out());
     assertEquals("cap", j.get("blow_up").asText(), r.out());
     assertEquals(steps, j.get("steps").asInt(), r.out());
     assertTrue(j.get("reached").asInt() < 3, r.out());
-    Cli.Run e = Cli.run("evaluate", id, Cli.params(id + ".csv"), "--substeps", "1", "--json");
+    Cli.Run e = Cli.run("evaluate", id, Cli.params(id + ".csv"), "--substeps", "1", "--integration", "explicit", "--json");
     JsonNode ej = JSON.readTree(e.out());
     assertEquals("cap", ej.get("blow_up").asText(), e.out());
     assertTrue(!ej.get("success").asBoolean(), e.out());

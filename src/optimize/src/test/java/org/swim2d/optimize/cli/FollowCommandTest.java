@@ -174,7 +174,7 @@ class FollowCommandTest {
   void switchedStrokesTakeTheTadpoleToTheFirstWaypointOfTheLevelCourse() throws IOException {
     String level = Cli.root().resolve("paths/level.json").toString();
     String[] args = {"follow", "tadpoleGaitManoeuvres", "--strokes",
-        strokes(Cli.params("tadpoleGaitManoeuvres_turn.csv")), "--path", level, "--seconds", "30", "--substeps", "1",
+        strokes(Cli.params("tadpoleGaitManoeuvres_turn.csv")), "--path", level, "--seconds", "30", "--substeps", "1", "--integration", "explicit",
         "--json"}; // the world the strokes were optimized in
     Cli.Run r = Cli.run(args);
     assertEquals(0, r.status(), r.toString());
