@@ -150,11 +150,11 @@ public final class CharacterLoader {
     boolean steerable = gait != null && gait.balance().active();
     List<ExperimentSpec> experiments = ExperimentReader.read(src.required(experimentsKey), legacy,
         src.fileOf(experimentsKey), steerable);
-    if (steerable && experiments.stream().noneMatch(e -> e.name().equals(ExperimentReader.STEER))) {
+    if (steerable && experiments.stream().noneMatch(e -> e.name().equals(CourseReader.STEER))) {
       // Every steerable creature steers: a steering experiment from its defaults, beside its straight goal.
       experiments = new java.util.ArrayList<>(experiments);
       Path params = src.fileOf(experimentsKey).resolveSibling("../params/" + id + ".csv").normalize();
-      experiments.add(ExperimentReader.steer(experiments.stream().filter(ExperimentSpec::isDefault).findFirst()
+      experiments.add(CourseReader.steer(experiments.stream().filter(ExperimentSpec::isDefault).findFirst()
           .orElseThrow(), steering != null, java.nio.file.Files.isRegularFile(params) ? params : null));
     }
     JsonNodes description = src.field("description");
