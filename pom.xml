@@ -130,6 +130,12 @@
           <version>3.6.1</version>
           <configuration>
             <trimStackTrace>false</trimStackTrace>
+            <!-- Tests run on the class path, as the shipped jars do (java -jar of a shaded jar: one jar of many
+                 modules, its descriptors dropped), and as the child JVMs of sweeps and interrupt tests must (they
+                 start this JVM's class path). The descriptors are checked where they act: main and test code are
+                 compiled as modules (a test reaches only what the other modules export), and ModulePathIT runs
+                 the commands on the module path (docs/architecture.md, "Modules"). -->
+            <useModulePath>false</useModulePath>
           </configuration>
         </plugin>
         <plugin>

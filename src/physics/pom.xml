@@ -30,4 +30,25 @@
       <scope>test</scope>
     </dependency>
   </dependencies>
+  <build>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-compiler-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>default-testCompile</id>
+            <configuration>
+              <!-- The tests are compiled into the module; its allocation checks read a thread's allocated bytes
+                   (com.sun.management), which the module itself does not need. -->
+              <compilerArgs>
+                <arg>--add-modules</arg><arg>jdk.management</arg>
+                <arg>--add-reads</arg><arg>org.swim2d.physics=jdk.management</arg>
+              </compilerArgs>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+    </plugins>
+  </build>
 </project>

@@ -14,7 +14,7 @@ import java.util.List;
  * @param maxTorque tauMax, N·m
  * @param clipBelow false reproduces the original's defect of clipping only from above (legacy {@code motor-clip})
  */
-public record GaussianTorqueMotor(double period, List<Gaussian> terms, double maxTorque, boolean clipBelow)
+record GaussianTorqueMotor(double period, List<Gaussian> terms, double maxTorque, boolean clipBelow)
     implements TorqueMotor {
 
   /** One basis function: weight, mean (s), standard deviation (s, floored at 1e-5). */

@@ -7,7 +7,7 @@ package org.swim2d.control;
  *
  * @param joint index of the joint whose angle drives the phase
  */
-public record JointAnglePhase(int joint) implements PhaseSource {
+record JointAnglePhase(int joint) implements PhaseSource {
   public JointAnglePhase {
     if (joint < 0) {
       throw new IllegalArgumentException("joint index must be >= 0, but was " + joint);

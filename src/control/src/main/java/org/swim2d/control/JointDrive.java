@@ -17,7 +17,7 @@ import org.swim2d.control.spec.DeepGait;
  * also have a deep gait ({@link DeepGait}): a second reference of its own that takes over as the root sinks, with
  * weight b = smoothstep(depth): target q_s + b wrap(q_d - q_s), torque (1 - b) PD_s + b PD_d.
  */
-public final class JointDrive implements Drive {
+final class JointDrive implements Drive {
   private final int jointIndex;
   private final RevoluteJoint joint;
   private final Body parent;

@@ -9,7 +9,7 @@ package org.swim2d.control;
  * @param kd damping, N·m·s/rad
  * @param legacyDampingSign true reproduces the original's sign error (the child receives +kd qdot: negative damping)
  */
-public record PdController(double kp, double kd, boolean legacyDampingSign) {
+record PdController(double kp, double kd, boolean legacyDampingSign) {
   public PdController {
     if (!Double.isFinite(kp) || !Double.isFinite(kd)) {
       throw new IllegalArgumentException("PD gains must be finite, but were kp=" + kp + " kd=" + kd);

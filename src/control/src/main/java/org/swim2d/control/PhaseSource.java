@@ -4,7 +4,7 @@ package org.swim2d.control;
  * The input {@code Phi} of a reference trajectory (paper section 4.2): the simulation time, or a joint's angle
  * mapped to a cyclic phase (the human's right shoulder, section 7.3).
  */
-public interface PhaseSource {
+interface PhaseSource {
   /** Read access to the character's current joint angles, by joint index. */
   @FunctionalInterface
   interface JointAngles {

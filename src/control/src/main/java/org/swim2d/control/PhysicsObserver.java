@@ -6,7 +6,7 @@ package org.swim2d.control;
  * control steps. Implementations must not allocate.
  */
 @FunctionalInterface
-public interface PhysicsObserver {
+interface PhysicsObserver {
   /**
    * Right before physics step {@link Episode#substep()}'s world step, after that step's fluid forces and joint
    * torques are applied (they are still on the bodies: {@code body.m_force}, {@code body.m_torque}).

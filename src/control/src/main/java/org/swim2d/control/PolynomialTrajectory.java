@@ -8,7 +8,7 @@ import java.util.List;
  *
  * @param coefficients c_0, c_1, ..., c_n
  */
-public record PolynomialTrajectory(List<Double> coefficients) implements Trajectory {
+record PolynomialTrajectory(List<Double> coefficients) implements Trajectory {
   public PolynomialTrajectory {
     coefficients = List.copyOf(coefficients);
   }

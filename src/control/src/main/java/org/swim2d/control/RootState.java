@@ -4,7 +4,7 @@ package org.swim2d.control;
  * The root body's state as a swimmer's drives read it at the start of a step, with the set-point it is steered to:
  * filled in place by {@link Swimmer#actuate} (no allocation per step), read by the drives that feed back on it.
  */
-public final class RootState {
+final class RootState {
   /** wrap(theta - theta_0), rad. */
   double angleError;
   /** The root's angular velocity, rad/s. */

@@ -8,7 +8,7 @@ package org.swim2d.control;
  *     the original does, so a zero period cannot divide by zero
  * @param phase phi, rad
  */
-public record SineTerm(double amplitude, double period, double phase) {
+record SineTerm(double amplitude, double period, double phase) {
   /** The original's floor on periods and standard deviations (docs/original.md section 4). */
   public static final double MIN_PERIOD = 1e-5;
 

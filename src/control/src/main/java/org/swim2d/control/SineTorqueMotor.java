@@ -9,7 +9,7 @@ import java.util.List;
  * @param maxTorque tauMax, N·m
  * @param clipBelow false clips only from above, as the original did (legacy {@code motor-clip})
  */
-public record SineTorqueMotor(List<SineTerm> terms, double maxTorque, boolean clipBelow)
+record SineTorqueMotor(List<SineTerm> terms, double maxTorque, boolean clipBelow)
     implements TorqueMotor {
   public SineTorqueMotor {
     terms = List.copyOf(terms);

@@ -3,7 +3,7 @@ package org.swim2d.control;
 import java.util.List;
 
 /** Eq. 7: {@code q_r(Phi) = sum_j A_j sin(2 pi Phi / T_j + phi_j)}. */
-public record SineTrajectory(List<SineTerm> terms) implements Trajectory {
+record SineTrajectory(List<SineTerm> terms) implements Trajectory {
   public SineTrajectory {
     terms = List.copyOf(terms);
   }

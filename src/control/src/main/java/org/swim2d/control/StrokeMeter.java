@@ -35,7 +35,7 @@ import org.swim2d.physics.FluidParams;
  * </ul>
  * Sets itself up at the first step; allocates nothing per step.
  */
-public final class StrokeMeter implements StepObserver {
+final class StrokeMeter implements StepObserver {
   /** Time constant of the swimming direction's low-pass, s. */
   static final double HEADING_TIME = 1.0;
   /** Time constant of the tail's mean lateral position, s. */

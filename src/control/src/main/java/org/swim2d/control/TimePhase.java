@@ -1,7 +1,7 @@
 package org.swim2d.control;
 
 /** {@code Phi = t}: the tadpole's trajectories and every torque motor run on time. */
-public enum TimePhase implements PhaseSource {
+enum TimePhase implements PhaseSource {
   INSTANCE;
 
   @Override

@@ -12,7 +12,7 @@ package org.swim2d.physics;
  * with its first point repeated at the end, so every outline edge is a segment. Either way the chain, read as a
  * polygon, is the submerged region.
  */
-public final class Submerged {
+final class Submerged {
 
   /** A point is wet when {@code y < surface - WET_EPSILON}: the original's float epsilon on signed depth. */
   public static final double WET_EPSILON = Math.ulp(1.0f);

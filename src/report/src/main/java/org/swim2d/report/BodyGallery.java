@@ -24,7 +24,7 @@ import org.swim2d.control.spec.ShapeSpec;
  * Bodies side by side at rest, in their build pose, one row each and all at the same scale (the file's body above
  * the evolved ones), with the joints marked: what an optimized morphology looks like next to the original.
  */
-public final class BodyGallery {
+final class BodyGallery {
   /**
    * One row.
    *

@@ -10,7 +10,7 @@ import org.swim2d.optimize.sweep.Quartiles;
  * The paper's claims checked against the runs, each stated with its numbers; a claim without its runs is
  * reported as not checked, never as met.
  */
-public final class Claims {
+final class Claims {
   /**
    * One checked claim.
    *

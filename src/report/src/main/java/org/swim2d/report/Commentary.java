@@ -12,7 +12,7 @@ import java.util.Map;
  * keeps them: a markdown file of {@code ## <key>} sections ({@code ## paddle_speed1}, {@code ## corrections}),
  * each section's text inserted under that key.
  */
-public final class Commentary {
+final class Commentary {
   private final Map<String, String> sections;
 
   private Commentary(Map<String, String> sections) {

@@ -23,7 +23,7 @@ import org.swim2d.optimize.run.ChartAxes;
  * best feasible objectives: a seed not yet feasible at an evaluation count is left out there, and such counts are
  * red crosses along the bottom.
  */
-public final class ConvergenceChart {
+final class ConvergenceChart {
   public static final int WIDTH = 640;
   public static final int HEIGHT = 400;
 

@@ -13,7 +13,7 @@ import java.util.Map;
  * {@code --legacy <switch>}, its corrected twin, compared by median cost, displacement and mean speed over the
  * seeds. Kept as {@code docs/data/corrections.csv} so the results document can be regenerated without them.
  */
-public final class CorrectionTable {
+final class CorrectionTable {
   /**
    * One line: an experiment with and without one legacy switch, medians over {@code seeds}.
    *

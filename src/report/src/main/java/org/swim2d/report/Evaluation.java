@@ -16,7 +16,7 @@ import org.swim2d.optimize.run.EvaluationRecord;
  * @param maxAngleDeviation max abs(theta - theta_0) over the episode, unwrapped, rad
  * @param blownUp the simulation became non-finite
  */
-public record Evaluation(double cost, double meanSpeed, double finalX, double energy, double finalAngle,
+record Evaluation(double cost, double meanSpeed, double finalX, double energy, double finalAngle,
     double maxAngleDeviation, boolean blownUp) {
   /** Reads an eval.json file (evaluate --json). */
   public static Evaluation read(Path file) throws IOException {

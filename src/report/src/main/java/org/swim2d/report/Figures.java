@@ -15,7 +15,7 @@ import org.swim2d.gui.SwimGui;
  * Draws every figure of the results document into {@code docs/images/} and returns, per figure, its file name
  * and caption; a figure whose runs or parameter files are missing is left out.
  */
-public final class Figures {
+final class Figures {
   private final Map<String, RunGroup> groups;
   private final Path params;
   private final Path images;

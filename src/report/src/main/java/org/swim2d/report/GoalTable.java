@@ -10,7 +10,7 @@ import org.swim2d.optimize.run.RunJson;
  * the replayed cost, final x and mean speed, the optimizer's wall time (run.json) and whether the run ends within
  * {@code within} m of the goal {@code x}; then how many do.
  */
-public final class GoalTable {
+final class GoalTable {
   private GoalTable() {}
 
   /**

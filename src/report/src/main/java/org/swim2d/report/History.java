@@ -15,7 +15,7 @@ import java.util.List;
  * @param best best-so-far cost after each row, non-increasing; for a run of requirements the best feasible
  *     objective so far, NaN until a restart's best met every requirement
  */
-public record History(double[] evaluations, double[] best) {
+record History(double[] evaluations, double[] best) {
   public History {
     if (evaluations.length != best.length) {
       throw new IllegalArgumentException("evaluations and best differ in length");

@@ -32,7 +32,7 @@ import org.swim2d.physics.WorldSettings;
  * mean_speed} integrates the torso's velocity and {@code net_speed} is {@code final_x} / 10 s: JBox2D's position
  * correction can move a fast stroke back while its velocity says forward.
  */
-public final class HumanBar {
+final class HumanBar {
   /** How long each replay runs, s. */
   public static final String SECONDS = "10";
 

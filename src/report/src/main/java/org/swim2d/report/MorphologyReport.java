@@ -24,7 +24,7 @@ import org.swim2d.optimize.io.ParameterFile;
  * swimming side by side, a GIF of the best free body). Everything comes from the run folders and their
  * {@code eval.json}.
  */
-public final class MorphologyReport {
+final class MorphologyReport {
   /** Marks the generated part of docs/morphology.md. */
   public static final String BEGIN = "<!-- morphology.sh: generated from here -->";
   public static final String END = "<!-- morphology.sh: generated up to here -->";

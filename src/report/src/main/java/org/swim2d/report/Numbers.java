@@ -3,7 +3,7 @@ package org.swim2d.report;
 import java.util.Locale;
 
 /** Number formatting for the results document: about four significant digits, plain or scientific. */
-public final class Numbers {
+final class Numbers {
   private Numbers() {}
 
   /** {@code 266}, {@code 0.5612}, {@code 4.77e-4}, {@code 1.2e+05}; "n/a" for NaN, "0" for zero. */

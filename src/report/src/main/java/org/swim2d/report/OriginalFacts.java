@@ -14,7 +14,7 @@ import java.util.Optional;
  * What the paper says and what the original program achieves per experiment, from docs/original.md section 13
  * (the resource {@code original.tsv}, one line per experiment key).
  */
-public final class OriginalFacts {
+final class OriginalFacts {
   /**
    * One experiment's line; the numbers are text as the facts give them (a median and range, or a range).
    *

@@ -13,7 +13,7 @@ import java.util.Optional;
  * swim2d achieves over its seeds, the comparisons, the figures and the corrections table. Numbers come from the
  * runs; sentences from the {@link Commentary}.
  */
-public final class ResultsDocument {
+final class ResultsDocument {
   /** The original's experiments (docs/original.md section 7), in the paper's order. */
   public static final List<String> PAPER_EXPERIMENTS = List.of("paddle_speed1", "paddle_speed2", "paddle_speed3",
       "paddle_energy1", "paddle_energy2", "paddle_energy3", "paddle_orientation1", "paddle_orientation2",

@@ -19,7 +19,7 @@ import java.util.stream.Stream;
  * @param strategy the CMA-ES engine when it is not the default ({@code commons}), else empty
  * @param runs by seed
  */
-public record RunGroup(String character, String experiment, String legacy, String strategy, List<SeedRun> runs) {
+record RunGroup(String character, String experiment, String legacy, String strategy, List<SeedRun> runs) {
   public RunGroup {
     runs = runs.stream().sorted(Comparator.comparingInt(SeedRun::seed)).toList();
     if (runs.isEmpty()) {

@@ -32,7 +32,7 @@ import org.swim2d.gui.view.Overlay;
  * each other, as in the paper's Figure 5), drawn by the GUI's own renderer with no display. The camera is fixed
  * for the whole strip and frames every body of the episode (found by a dry run).
  */
-public final class SceneStrip {
+final class SceneStrip {
   /**
    * One character of the scene.
    *

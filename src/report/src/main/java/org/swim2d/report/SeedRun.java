@@ -14,7 +14,7 @@ import java.nio.file.Path;
  * @param history convergence
  * @param evaluation the replayed best vector
  */
-public record SeedRun(int seed, Path dir, History history, Evaluation evaluation) {
+record SeedRun(int seed, Path dir, History history, Evaluation evaluation) {
   /** Reads {@code dir}, named {@code seed<S>}. */
   public static SeedRun read(Path dir) throws IOException {
     String name = dir.getFileName().toString();

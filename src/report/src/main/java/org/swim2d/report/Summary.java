@@ -11,7 +11,7 @@ import java.util.List;
  * @param max largest value
  * @param count how many values
  */
-public record Summary(double median, double min, double max, int count) {
+record Summary(double median, double min, double max, int count) {
   /** The summary of {@code values}, which must not be empty. */
   public static Summary of(List<Double> values) {
     if (values.isEmpty()) {

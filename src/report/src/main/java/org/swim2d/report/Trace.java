@@ -12,7 +12,7 @@ import java.util.List;
  * @param time s, one row per step after the step
  * @param x world x of the root, m (every episode starts with the root at x = 0)
  */
-public record Trace(double[] time, double[] x) {
+record Trace(double[] time, double[] x) {
   /** Reads the time and x columns of a trace. */
   public static Trace read(Path file) throws IOException {
     List<String> lines = Files.readAllLines(file);

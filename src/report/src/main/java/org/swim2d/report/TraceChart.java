@@ -17,7 +17,7 @@ import org.knowm.xchart.style.markers.SeriesMarkers;
  * x(t) of the root of a few characters (the three paddles of one paddle experiment), red, green, blue as in the
  * paper's Figure 5, each with a thin dashed line of its goal speed.
  */
-public final class TraceChart {
+final class TraceChart {
   public static final Color[] COLORS = {new Color(220, 40, 40), new Color(30, 160, 60), new Color(40, 70, 220)};
 
   /**

@@ -29,7 +29,7 @@ import java.util.Optional;
  * @param iterations the generation cap of a large restart
  * @param restarts at most this many restarts
  */
-public record Bipop(long seed, int population, double sigma, int iterations, int restarts)
+record Bipop(long seed, int population, double sigma, int iterations, int restarts)
     implements RestartStrategy {
 
   /** The generator's seed: from the run seed and an index no restart has. */

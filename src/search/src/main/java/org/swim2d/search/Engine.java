@@ -23,7 +23,7 @@ import java.util.Optional;
  *
  * @implNote Not thread-safe: one engine per restart, driven by one thread at a time.
  */
-public interface Engine extends AutoCloseable {
+interface Engine extends AutoCloseable {
   /** n. */
   int dimension();
 

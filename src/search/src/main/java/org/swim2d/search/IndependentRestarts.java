@@ -16,7 +16,7 @@ import java.util.Optional;
  * @param restarts K
  * @param ipop double λ at each restart
  */
-public record IndependentRestarts(long seed, int population, double sigma, int iterations, int restarts,
+record IndependentRestarts(long seed, int population, double sigma, int iterations, int restarts,
     boolean ipop) implements RestartStrategy {
 
   @Override

@@ -9,7 +9,7 @@ import java.util.Optional;
  * (K seeded restarts, optionally with growing population, IPOP) and {@link Bipop}; {@link #of} picks the one the
  * settings name.
  */
-public interface RestartStrategy {
+interface RestartStrategy {
   /**
    * Whether a restart's plan depends on how the earlier ones ended; then the restarts run one after another
    * (each generation still in parallel), else all at once.

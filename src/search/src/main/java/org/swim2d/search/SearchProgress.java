@@ -20,7 +20,7 @@ import java.util.Objects;
  *     times ({@link StopCriterion#TOL_UP_X}): it ended without settling, e.g. on a plateau of equal values where
  *     CMA-ES widens its step (false while it runs)
  */
-public record SearchProgress(int restart, long generation, long evaluations, Evaluation restartBest,
+record SearchProgress(int restart, long generation, long evaluations, Evaluation restartBest,
     Evaluation searchBest, boolean stagnated, boolean ended, boolean diverged) {
   public SearchProgress {
     Objects.requireNonNull(restartBest, "restartBest");

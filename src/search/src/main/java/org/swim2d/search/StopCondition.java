@@ -12,7 +12,7 @@ import java.util.Objects;
  * @param value its threshold (or the axis or coordinate of a no-effect test)
  * @param message the engine's words
  */
-public record StopCondition(StopCriterion criterion, double value, String message) {
+record StopCondition(StopCriterion criterion, double value, String message) {
   public StopCondition {
     Objects.requireNonNull(criterion, "criterion");
     Objects.requireNonNull(message, "message");

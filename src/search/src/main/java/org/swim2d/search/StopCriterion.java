@@ -4,7 +4,7 @@ package org.swim2d.search;
  * What ended a restart, as data: each criterion names the test (after pycma's {@code stop()} keys) and the
  * {@link StopReason} a run folder records for it. A {@link StopCondition} pairs one with its threshold.
  */
-public enum StopCriterion {
+enum StopCriterion {
   /** "Fitness": the best value of a generation (Commons: the best so far) at most the target; the stop cost. */
   TARGET_VALUE("ftarget", StopReason.STOP_COST),
   /** "MaxIter": the generation cap. */

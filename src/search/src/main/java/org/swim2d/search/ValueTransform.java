@@ -16,7 +16,7 @@ import java.util.List;
  *
  * @implNote One instance per restart, used from that restart's thread only.
  */
-public interface ValueTransform {
+interface ValueTransform {
   /** Tells f(x) itself; no state. */
   ValueTransform IDENTITY = new ValueTransform() {
     @Override

@@ -8,7 +8,7 @@ import org.swim2d.control.StepObserver;
  * shallowest and deepest) gives both ends, so that {@code atLeast} is held against the least value and
  * {@code atMost} against the most.
  */
-public interface Measure extends StepObserver {
+interface Measure extends StepObserver {
   /** The value an {@code atLeast} bound is held against (NaN if nothing was measured yet). */
   double least();
 

@@ -14,7 +14,7 @@ import org.swim2d.control.spec.PathSpec;
  *     default
  * @param path a course's path (every waypoint with its time limit), or null for an experiment without one
  */
-public record MeasureContext(int swimmer, double settle, double pitchSetPoint, Map<String, Double> parameters,
+record MeasureContext(int swimmer, double settle, double pitchSetPoint, Map<String, Double> parameters,
     PathSpec path) {
   public MeasureContext {
     parameters = Map.copyOf(parameters);

@@ -15,7 +15,7 @@ import org.swim2d.gui.scene.Palette;
  * come out exact), a 6x6x6 colour cube and a grey ramp; with a 15-bit lookup table, mapping a frame costs one table
  * read per pixel. The same palette on every frame keeps colours steady and the file small.
  */
-public final class GifPalette {
+final class GifPalette {
   private static final GifPalette INSTANCE = new GifPalette();
 
   private final IndexColorModel model;

@@ -15,7 +15,7 @@ import org.swim2d.optimize.run.RunRecord;
  * else from the file's {@code # fluid:} and {@code # legacy:} comment lines. Empty when the file records neither
  * (the original's format, hand-made files).
  */
-public final class RecordedSettings {
+final class RecordedSettings {
   private RecordedSettings() {}
 
   public static Optional<EpisodeSettings> of(Path params) {

@@ -33,7 +33,7 @@ import org.swim2d.optimize.cost.EpisodeResult;
  * the pause banner, the stats text (frame rate, counts, and the original's per-character statistics, facts
  * section 11), the recording mark and the help overlay.
  */
-public final class HudRenderer {
+final class HudRenderer {
   private static final Font MONO = new Font(Font.MONOSPACED, Font.PLAIN, 12);
   private static final Font BOLD = new Font(Font.SANS_SERIF, Font.BOLD, 13);
   private static final Font BANNER = new Font(Font.SANS_SERIF, Font.BOLD, 22);

@@ -3,7 +3,7 @@ package org.swim2d.gui.view;
 import java.util.List;
 
 /** The keys and mouse gestures of the world view: the help overlay lists these, docs/gui.md repeats them. */
-public final class Keys {
+final class Keys {
   /** One help line: what to press and what it does. */
   public record Binding(String keys, String action) {}
 

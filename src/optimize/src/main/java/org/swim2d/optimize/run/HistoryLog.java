@@ -16,7 +16,7 @@ import org.swim2d.search.GenerationStats;
  *
  * @implNote Thread-safe.
  */
-public final class HistoryLog implements AutoCloseable {
+final class HistoryLog implements AutoCloseable {
   private final Path file;
   private final OutputStream out;
   private final boolean constrained;

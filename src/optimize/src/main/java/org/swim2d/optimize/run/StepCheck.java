@@ -23,7 +23,7 @@ import org.swim2d.search.Problem;
  * @param finer the same at half the physics step; null if the world cannot be halved (sub-steps or physics rate at
  *     their limits), when the check is off
  */
-public record StepCheck(Evaluator nominal, Evaluator finer) implements Problem {
+record StepCheck(Evaluator nominal, Evaluator finer) implements Problem {
 
   /** The check of {@code nominal}'s runs: the same character, experiment and fluid at half the physics step. */
   public static StepCheck of(Evaluator nominal) {

@@ -13,7 +13,7 @@ import org.swim2d.search.SearchSettings;
  * legacy switches, each {@link Setting} writing its own part. The stagnation test's two fields are one builder
  * call, so they wait here until {@link #search()}.
  */
-public final class Draft {
+final class Draft {
   final SearchSettings.Builder search;
   FluidParams fluid;
   WorldSettings world;

@@ -15,7 +15,7 @@ import java.util.Map;
  * @param stats per {@link #METRICS} column, its quartiles over the completed tasks
  * @param convergence the median best-so-far over the completed tasks; null if none completed
  */
-public record CellSummary(String cell, String words, List<TaskResult> results, Map<String, Quartiles> stats,
+record CellSummary(String cell, String words, List<TaskResult> results, Map<String, Quartiles> stats,
     Convergence convergence) {
   /** The results.csv columns summarised per cell. */
   public static final List<String> METRICS = List.of("cost", "mean_speed", "final_x", "energy",

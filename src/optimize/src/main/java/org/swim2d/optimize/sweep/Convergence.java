@@ -13,7 +13,7 @@ import org.swim2d.search.GenerationStats;
  * @param best best-so-far cost after each generation, non-increasing; for a run of requirements the best
  *     feasible objective, NaN until a restart's best met every requirement
  */
-public record Convergence(double[] evaluations, double[] best) {
+record Convergence(double[] evaluations, double[] best) {
   /** From history.csv's rows (ordered by restart, then generation). */
   public static Convergence of(List<GenerationStats> rows) {
     double[] e = new double[rows.size()];

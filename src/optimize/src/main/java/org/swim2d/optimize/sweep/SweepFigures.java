@@ -26,7 +26,7 @@ import org.swim2d.optimize.run.ChartAxes;
  * of the best cost of each cell over its seeds, and each cell's median convergence. Drawn off screen with XChart,
  * on the axes of {@link ChartAxes}; cells are named in words.
  */
-public final class SweepFigures {
+final class SweepFigures {
   static final Color[] COLORS = {new Color(31, 119, 180), new Color(214, 39, 40), new Color(44, 160, 44),
       new Color(255, 127, 14), new Color(148, 103, 189), new Color(140, 86, 75), new Color(227, 119, 194),
       new Color(127, 127, 127), new Color(188, 189, 34), new Color(23, 190, 207)};
