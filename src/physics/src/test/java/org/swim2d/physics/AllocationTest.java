@@ -87,4 +87,27 @@ class AllocationTest {
         && fluid.liftSampleCount() > 0 && fluid.addedMass(0, 2) > 0, "the scene exercises every hydrodynamic force");
     assertEquals(0, allocatedBy(thousandSteps));
   }
+
+  @Test
+  void theImplicitDragAllocatesNothing() {
+    assumeTrue(THREADS.isThreadAllocatedMemorySupported(), "no per-thread allocation counter on this JVM");
+    THREADS.setThreadAllocatedMemoryEnabled(true);
+    Scenes.Busy scene = Scenes.Busy.create();
+    SwimWorld w = scene.world();
+    w.setSettings(w.settings().withIntegration(Integration.IMPLICIT));
+    for (int k = 0; k < 90; k++) {
+      scene.step();
+    }
+    FluidController f = w.fluid();
+    Runnable thousandSteps = () -> {
+      for (int i = 0; i < 1000; i++) {
+        f.apply(); // the paper's forces, each body's drag replaced by its linearised backward Euler step
+      }
+    };
+    for (int warm = 0; warm < 200 && allocatedBy(thousandSteps) > 0; warm++) {
+      thousandSteps.run();
+    }
+    assertTrue(f.dragSampleCount() > 0, "the scene exercises the drag");
+    assertEquals(0, allocatedBy(thousandSteps));
+  }
 }

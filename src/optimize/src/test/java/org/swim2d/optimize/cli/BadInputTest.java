@@ -60,7 +60,7 @@ class BadInputTest {
     String paddle = Cli.root().resolve("characters/paddle.json").toString();
     for (String[] w : new String[][] {{"noSubsteps", "{\"substeps\": 0}"}, {"halfSubstep", "{\"substeps\": 0.5}"},
         {"manySubsteps", "{\"substeps\": 1000}"}, {"fastWorld", "{\"hz\": 5000, \"substeps\": 4}"},
-        {"negativeHz", "{\"hz\": -60}"}}) {
+        {"negativeHz", "{\"hz\": -60}"}, {"semiImplicit", "{\"integration\": \"semi\"}"}}) {
       Files.writeString(inputs.resolve(w[0] + ".json"), """
           {"id": "%s", "base": "%s", "experiments": [{"name": "default", "seconds": 1, "world": %s}]}"""
           .formatted(w[0], paddle, w[1]));
@@ -126,6 +126,8 @@ class BadInputTest {
         Arguments.of("evaluate tadpole " + good + " --hz 0 --trace {out}/t.csv", "--hz must be in (0, 10000], was 0"),
         // the hydrodynamic model's settings
         Arguments.of("evaluate tadpole " + good + " --model honey --trace {out}/t.csv", "unknown fluid model 'honey'"),
+        Arguments.of("evaluate tadpole " + good + " --integration semi --trace {out}/t.csv",
+            "integration must be explicit or implicit, but was \"semi\""),
         Arguments.of("evaluate tadpole " + good + " --viscosity -1e-6 --trace {out}/t.csv",
             "--viscosity must be in [0, 1], was -1.0E-6"),
         Arguments.of("evaluate tadpole " + good + " --added-mass 11 --trace {out}/t.csv",
@@ -159,6 +161,8 @@ class BadInputTest {
         Arguments.of("{in}/fastWorld.json --out {out}/r",
             "fastWorld.json: experiments[0].world: gives a physics rate of 5000.0 x 4 Hz, above 10000 Hz"),
         Arguments.of("{in}/negativeHz.json --out {out}/r", "negativeHz.json: experiments[0].world.hz: must be > 0, was -60"),
+        Arguments.of("{in}/semiImplicit.json --out {out}/r",
+            "semiImplicit.json: experiments[0].world.integration: must be \"explicit\" or \"implicit\", was semi"),
         Arguments.of("evaluate tadpole " + good + " --seconds 1e9 --trace {out}/t.csv", "--seconds must be in (0, 86400]"),
         Arguments.of("evaluate tadpole " + good + " --legacy pd-sign,bogus --trace {out}/t.csv",
             "unknown legacy switch 'bogus' (valid: all, pd-sign, reaction-torque,"),

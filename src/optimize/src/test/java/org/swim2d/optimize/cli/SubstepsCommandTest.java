@@ -59,4 +59,36 @@ class SubstepsCommandTest {
     String meta = Files.readString(run.resolve("params.csv"));
     assertEquals(true, meta.contains("60 Hz x 4 substeps"), meta);
   }
+
+  @Test
+  void theIntegrationIsAWorldSettingAskedForAndRecordedAsTheSubstepsAre() throws IOException {
+    String params = Cli.root().resolve("params/paddle.csv").toString();
+    JsonNode paper = evaluate("evaluate", "paddle", params, "--json");
+    assertEquals("explicit", paper.get("integration").asText(), "the paper's experiment: the original's drag");
+    JsonNode implicit = evaluate("evaluate", "paddle", params, "--integration", "implicit", "--json");
+    assertEquals("implicit", implicit.get("integration").asText());
+    assertNotEquals(paper.get("final_x").asDouble(), implicit.get("final_x").asDouble());
+
+    Path file = dir.resolve("paddleImplicit.json");
+    Files.writeString(file, """
+        {"id": "paddleImplicit", "base": "%s", "experiments": [{"name": "default", "seconds": 10,
+          "goalSpeed": 0.2, "weights": {"speed": 10, "energy": 1, "orientation": 1},
+          "world": {"integration": "implicit"}}]}""".formatted(Cli.root().resolve("characters/paddle.json")));
+    JsonNode own = evaluate("evaluate", file.toString(), params, "--json");
+    assertEquals(implicit.get("final_x").asDouble(), own.get("final_x").asDouble(), 0, "the same world, the same bits");
+    JsonNode over = evaluate("evaluate", file.toString(), params, "--integration", "explicit", "--json");
+    assertEquals(paper.get("final_x").asDouble(), over.get("final_x").asDouble(), 0, "the option over the file's");
+
+    Path run = dir.resolve("run");
+    Cli.Run r = Cli.run(file.toString(), "--iterations", "1", "--quiet", "--out", run.toString());
+    assertEquals(0, r.status(), r.toString());
+    JsonNode options = JSON.readTree(run.resolve("run.json").toFile()).get("subject").get("options");
+    assertEquals("implicit", options.get("integration").asText());
+    String fluidLine = Files.readAllLines(run.resolve("params.csv")).stream().filter(l -> l.startsWith("# fluid: "))
+        .findFirst().orElseThrow().substring("# fluid: ".length());
+    assertEquals(true, fluidLine.endsWith("60 Hz, implicit drag"), fluidLine);
+    assertEquals(org.swim2d.physics.Integration.IMPLICIT,
+        org.swim2d.optimize.run.RunRecord.fromDescription(fluidLine, null).orElseThrow().world().integration(),
+        "params.csv reads back as it was written");
+  }
 }
