@@ -16,18 +16,12 @@ import org.junit.jupiter.api.Test;
 /**
  * The window's state and the run folder stay split along their concerns (docs/architecture.md, "Layers"): no main
  * class of {@code gui.ui} or {@code optimize.run} is longer than {@value #LINES} lines, so a class that grows
- * past it is split before it mixes concerns again. The classes that were longer when the rule came are listed
- * with the length they may not pass; the list only shrinks (a listed class under the limit fails until it is
- * taken off).
+ * past it is split before it mixes concerns again.
  */
 class ClassSizeTest {
   static final int LINES = 300;
   /** The packages the rule holds in, as their folders under a module's src/main/java. */
   static final List<String> PACKAGES = List.of("org/swim2d/gui/ui", "org/swim2d/optimize/run");
-  /** Longer before the rule: each may not grow; split it and take it off. */
-  static final Map<String, Integer> STILL_LONGER = Map.of(
-      "EvaluationRecord.java", 379,
-      "RunRecord.java", 334);
 
   @Test
   void noClassOfTheWindowOrTheRunFolderGrowsPastTheLimit() throws IOException {
@@ -37,17 +31,10 @@ class ClassSizeTest {
         "expected the classes of gui.ui and optimize.run, found " + lengths.keySet());
     List<String> faults = new ArrayList<>();
     lengths.forEach((name, n) -> {
-      Integer ceiling = STILL_LONGER.get(name);
-      if (ceiling == null && n > LINES) {
+      if (n > LINES) {
         faults.add(name + ": " + n + " lines, more than " + LINES + ": split it along its concerns");
-      } else if (ceiling != null && n > ceiling) {
-        faults.add(name + ": " + n + " lines, more than the " + ceiling + " it had: split it, do not grow it");
-      } else if (ceiling != null && n <= LINES) {
-        faults.add(name + ": " + n + " lines now: take it off ClassSizeTest.STILL_LONGER");
       }
     });
-    STILL_LONGER.keySet().stream().filter(k -> !lengths.containsKey(k))
-        .forEach(k -> faults.add(k + ": listed in ClassSizeTest.STILL_LONGER but gone: take it off"));
     assertTrue(faults.isEmpty(), String.join("\n", faults));
   }
 

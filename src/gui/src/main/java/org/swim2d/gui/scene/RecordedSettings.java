@@ -7,7 +7,8 @@ import java.nio.file.Path;
 import java.util.Map;
 import java.util.Optional;
 import org.swim2d.control.EpisodeSettings;
-import org.swim2d.optimize.run.RunRecord;
+import org.swim2d.optimize.run.FluidLine;
+import org.swim2d.optimize.run.RunOptions;
 
 /**
  * The fluid, step rate and legacy switches a parameter file was optimized with, so the window replays it as it
@@ -41,13 +42,13 @@ final class RecordedSettings {
       return Optional.empty();
     }
     try {
-      return Optional.of(RunRecord.episodeFromOptions((Map<String, Object>) options));
+      return Optional.of(RunOptions.episode((Map<String, Object>) options));
     } catch (IllegalArgumentException | ClassCastException e) {
       return Optional.empty(); // not a fluid record: try the comment lines
     }
   }
 
   private static Optional<EpisodeSettings> fromComments(Map<String, String> meta) {
-    return RunRecord.fromDescription(meta.get("fluid"), meta.get("legacy"));
+    return FluidLine.parse(meta.get("fluid"), meta.get("legacy"));
   }
 }

@@ -21,7 +21,8 @@ import org.swim2d.optimize.course.CourseRun;
 import org.swim2d.optimize.course.RecordedGains;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.optimize.replay.Replay;
-import org.swim2d.optimize.run.RunRecord;
+import org.swim2d.optimize.run.FluidLine;
+import org.swim2d.optimize.run.RunOptions;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -250,7 +251,7 @@ final class CoursesCommand implements Callable<Integer> {
         rows.size(), draw.seed(), bounds(draw), Numbers.brief(limits.slack()), Numbers.brief(limits.speed()),
         Numbers.brief(gains.lookahead()), Numbers.brief(gains.lead()), Numbers.brief(mass));
     out.printf("  legacy %s, %s%n", org.swim2d.control.base.Legacy.format(replay.settings().legacy()),
-        RunRecord.describe(replay.settings()));
+        FluidLine.describe(replay.settings()));
     out.printf("  %-14s %9s %10s %8s %8s  %s%n", "course", "reached", "finish", "limit", "work", "waypoints (x, depth)");
     for (Row r : rows) {
       CourseResult c = r.result();
@@ -286,7 +287,7 @@ final class CoursesCommand implements Callable<Integer> {
     m.put("slack", limits.slack());
     m.put("lookahead", gains.lookahead());
     m.put("lead", gains.lead());
-    m.put("disturbance", d.isNone() ? null : RunRecord.disturbanceMap(d));
+    m.put("disturbance", d.isNone() ? null : RunOptions.disturbanceMap(d));
     m.put("done", done(rows));
     List<Map<String, Object>> cs = new ArrayList<>();
     for (Row r : rows) {

@@ -23,7 +23,7 @@ import org.swim2d.optimize.replay.Replay;
 import org.swim2d.optimize.replay.Statistics;
 import org.swim2d.optimize.replay.TraceWriter;
 import org.swim2d.optimize.run.EvaluationRecord;
-import org.swim2d.optimize.run.RunRecord;
+import org.swim2d.optimize.run.FluidLine;
 import org.swim2d.optimize.run.StartChecks;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -189,7 +189,7 @@ final class EvaluateCommand implements Callable<Integer> {
   static void print(PrintWriter out, CharacterSpec character, ExperimentSpec experiment, Path file,
       EpisodeSettings settings, EpisodeResult r) {
     out.printf("%s %s: %s%n", character.id(), experiment.name(), file);
-    out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), RunRecord.describe(settings));
+    out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), FluidLine.describe(settings));
     Statistics.print(out, r, simulatedSeconds(r, settings));
   }
 }

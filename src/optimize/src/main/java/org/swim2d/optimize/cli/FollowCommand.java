@@ -32,9 +32,10 @@ import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.io.ParameterSet;
 import org.swim2d.optimize.replay.Replay;
 import org.swim2d.optimize.replay.Statistics;
-import org.swim2d.optimize.run.EvaluationRecord;
-import org.swim2d.optimize.run.RunRecord;
+import org.swim2d.optimize.run.FluidLine;
+import org.swim2d.optimize.run.RunOptions;
 import org.swim2d.optimize.run.StartChecks;
+import org.swim2d.optimize.run.StrokeJson;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -438,14 +439,14 @@ final class FollowCommand implements Callable<Integer> {
     m.put("final_depth", finiteOrNull(r.finalDepth()));
     m.put("energy", finiteOrNull(r.episode().energy()));
     m.put("work", finiteOrNull(r.work()));
-    m.put("stroke", EvaluationRecord.strokeMap(r.episode().stroke()));
+    m.put("stroke", StrokeJson.map(r.episode().stroke()));
     m.put("legacy", settings.legacy().stream().sorted().map(Legacy::id).toList());
     Disturbance d = experiment.disturbanceOrNone();
-    m.put("fluid", RunRecord.fluidMap(d.hasCurrent() ? Evaluator.current(settings.fluid(), d) : settings.fluid()));
+    m.put("fluid", RunOptions.fluidMap(d.hasCurrent() ? Evaluator.current(settings.fluid(), d) : settings.fluid()));
     m.put("hz", settings.world().hz());
     m.put("substeps", settings.world().substeps());
     m.put("integration", settings.world().integration().key());
-    m.put("disturbance", d.isNone() ? null : RunRecord.disturbanceMap(d));
+    m.put("disturbance", d.isNone() ? null : RunOptions.disturbanceMap(d));
     return m;
   }
 
@@ -465,7 +466,7 @@ final class FollowCommand implements Callable<Integer> {
           d.hasCurrent() ? (d.hasPush() ? "," : "") + " current (" + Numbers.brief(d.currentX()) + ", "
           + Numbers.brief(d.currentY()) + ") m/s" : "");
     }
-    out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), RunRecord.describe(settings));
+    out.printf("  legacy %s, %s%n", Legacy.format(settings.legacy()), FluidLine.describe(settings));
     out.printf("  %-3s %8s %7s %6s %16s %7s %8s %14s %8s %9s%n", "#", "x", "depth", "radius", "reached", "limit",
         "closest", "cross-track max", "rms", "speed");
     int k = 1;

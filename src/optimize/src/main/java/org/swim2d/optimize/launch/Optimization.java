@@ -38,6 +38,7 @@ import org.swim2d.optimize.run.RunDirectory;
 import org.swim2d.optimize.run.RunInfo;
 import org.swim2d.optimize.run.RunJournal;
 import org.swim2d.optimize.run.RunJson;
+import org.swim2d.optimize.run.RunOptions;
 import org.swim2d.optimize.run.RunRecord;
 import org.swim2d.optimize.run.RunSubject;
 import org.swim2d.optimize.run.RunTimes;
@@ -309,7 +310,7 @@ public final class Optimization {
   /** The episode settings recorded in run.json's subject options. */
   static EpisodeSettings episodeFromOptions(Path json, Map<String, Object> options) {
     try {
-      return RunRecord.episodeFromOptions(options);
+      return RunOptions.episode(options);
     } catch (ClassCastException | IllegalArgumentException e) {
       throw new InputException(json + ": subject.options do not describe a fluid, hz and legacy switches ("
           + e.getMessage() + ")");

@@ -1,5 +1,11 @@
 package org.swim2d.optimize.run;
 
+import static org.swim2d.optimize.run.JsonValues.field;
+import static org.swim2d.optimize.run.JsonValues.nullIfNaN;
+import static org.swim2d.optimize.run.JsonValues.num;
+import static org.swim2d.optimize.run.JsonValues.number;
+import static org.swim2d.optimize.run.JsonValues.text;
+
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
@@ -15,16 +21,10 @@ import java.util.Map;
 import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.base.InputFiles;
 import org.swim2d.control.base.Legacy;
-import org.swim2d.control.measure.Constraint;
 import org.swim2d.control.measure.GoalResult;
-import org.swim2d.control.measure.ObjectiveResult;
-import org.swim2d.control.measure.RequirementResult;
-import org.swim2d.control.measure.Side;
 import org.swim2d.control.spec.BodyPlan;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
-import org.swim2d.control.spec.ObjectiveSpec;
-import org.swim2d.control.PowerMeter;
 import org.swim2d.control.StrokeMetrics;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.physics.FluidParams;
@@ -161,12 +161,12 @@ public record EvaluationRecord(String character, String experiment, String param
     m.put("max_depth", nullIfNaN(maxDepth));
     m.put("energy", nullIfNaN(energy));
     m.put("legacy", legacy);
-    m.put("fluid", fluid == null ? null : RunRecord.fluidMap(fluid));
+    m.put("fluid", fluid == null ? null : RunOptions.fluidMap(fluid));
     m.put("hz", hz);
     m.put("substeps", substeps);
     m.put("integration", integration);
     if (!goals.isEmpty()) {
-      m.putAll(goalsMap(goals, blownUp));
+      m.putAll(GoalsJson.map(goals, blownUp));
     }
     if (body != null) {
       Map<String, Object> b = new LinkedHashMap<>();
@@ -175,77 +175,7 @@ public record EvaluationRecord(String character, String experiment, String param
       b.put("mass", body.mass());
       m.put("body", b);
     }
-    m.put("stroke", strokeMap(stroke));
-    return m;
-  }
-
-  /**
-   * The {@code stroke} object of evaluate --json and follow --json (docs/formats.md): the power per kg and the
-   * kinematics with St, Re and Sw.
-   */
-  public static Map<String, Object> strokeMap(StrokeMetrics s) {
-    Map<String, Object> m = new LinkedHashMap<>();
-    m.put("mass", nullIfNaN(s.mass()));
-    m.put("mean_power", nullIfNaN(s.meanPower()));
-    m.put("peak_power", nullIfNaN(s.peakPower()));
-    m.put("peak_window", PowerMeter.PEAK_WINDOW);
-    m.put("frequency", nullIfNaN(s.frequency()));
-    m.put("gait_frequency", nullIfNaN(s.gaitFrequency()));
-    m.put("tail_frequency", nullIfNaN(s.tailFrequency()));
-    m.put("tail_amplitude", nullIfNaN(s.tailAmplitude()));
-    m.put("speed", nullIfNaN(s.speed()));
-    m.put("body_length", nullIfNaN(s.bodyLength()));
-    m.put("body_lengths_per_second", nullIfNaN(s.bodyLengthsPerSecond()));
-    m.put("strouhal", nullIfNaN(s.strouhal()));
-    m.put("viscosity", s.viscosity());
-    m.put("reynolds", nullIfNaN(s.reynolds()));
-    m.put("swimming_number", nullIfNaN(s.swimmingNumber()));
-    return m;
-  }
-
-  /** A {@code stroke} object read back (its derived numbers recomputed); {@link StrokeMetrics#NONE} if absent. */
-  private static StrokeMetrics stroke(JsonNode n) {
-    if (!n.hasNonNull("stroke")) {
-      return StrokeMetrics.NONE;
-    }
-    JsonNode s = n.get("stroke");
-    double nu = num(s, "viscosity");
-    return new StrokeMetrics(num(s, "mass"), num(s, "mean_power"), num(s, "peak_power"), num(s, "gait_frequency"),
-        num(s, "tail_frequency"), num(s, "tail_amplitude"), num(s, "speed"), num(s, "body_length"),
-        Double.isNaN(nu) ? StrokeMetrics.NONE.viscosity() : nu);
-  }
-
-  /**
-   * An experiment of requirements' {@code requirements} (constraint name -> quantity, side, bound, value, margin,
-   * scale, g, holds), {@code objective} (quantity, sense, value, scale, f) and {@code success}, as evaluate --json
-   * and run.json give them.
-   */
-  public static Map<String, Object> goalsMap(GoalResult goals, boolean blownUp) {
-    Map<String, Object> m = new LinkedHashMap<>();
-    Map<String, Object> rs = new LinkedHashMap<>();
-    for (RequirementResult r : goals.requirements()) {
-      Constraint c = r.constraint();
-      Map<String, Object> x = new LinkedHashMap<>();
-      x.put("quantity", c.quantity());
-      x.put("side", c.side().key());
-      x.put("bound", c.bound());
-      x.put("value", nullIfNaN(r.value()));
-      x.put("margin", nullIfNaN(r.margin()));
-      x.put("scale", c.scale());
-      x.put("g", nullIfNaN(r.g()));
-      x.put("holds", r.holds());
-      rs.put(c.name(), x);
-    }
-    m.put("requirements", rs);
-    ObjectiveResult o = goals.objective();
-    Map<String, Object> obj = new LinkedHashMap<>();
-    obj.put("quantity", o.objective().quantity());
-    obj.put("sense", o.objective().sense());
-    obj.put("value", nullIfNaN(o.value()));
-    obj.put("scale", o.scale());
-    obj.put("f", nullIfNaN(o.f()));
-    m.put("objective", obj);
-    m.put("success", !blownUp && goals.success());
+    m.put("stroke", StrokeJson.map(stroke));
     return m;
   }
 
@@ -311,7 +241,7 @@ public record EvaluationRecord(String character, String experiment, String param
         return v == null || v.isNull() ? null : v.isNumber() ? (Object) v.asDouble() : v.isTextual() ? v.asText() : v;
       });
     }
-    GoalResult goals = n.has("requirements") ? goals(n) : GoalResult.NONE;
+    GoalResult goals = n.has("requirements") ? GoalsJson.read(n) : GoalResult.NONE;
     Body body = null;
     if (n.hasNonNull("body")) {
       JsonNode b = n.get("body");
@@ -324,60 +254,10 @@ public record EvaluationRecord(String character, String experiment, String param
         text(n, "blow_up"), text(n, "blow_up_tolerated"), num(n, "mean_speed"), num(n, "final_x"), num(n, "net_speed"), num(n, "final_y"), num(n, "final_angle"),
         num(n, "max_abs_angle_deviation"), num(n, "min_window_speed_2s"), num(n, "max_depth"), num(n, "energy"),
         legacy, fluid, num(n, "hz"), n.path("substeps").asInt(1),
-        n.path("integration").asText("explicit"), goals, body, stroke(n));
-  }
-
-  private static GoalResult goals(JsonNode n) {
-    List<RequirementResult> rs = new ArrayList<>();
-    for (Iterator<Map.Entry<String, JsonNode>> it = field(n, "requirements").fields(); it.hasNext(); ) {
-      Map.Entry<String, JsonNode> e = it.next();
-      JsonNode r = e.getValue();
-      Constraint c = new Constraint(e.getKey(), field(r, "quantity").asText(), Side.of(field(r, "side").asText()),
-          num(r, "bound"), num(r, "scale"));
-      rs.add(new RequirementResult(c, num(r, "value")));
-    }
-    JsonNode o = field(n, "objective");
-    String sense = field(o, "sense").asText();
-    if (!sense.equals("minimize") && !sense.equals("maximize")) {
-      throw new IllegalArgumentException("objective.sense: must be minimize or maximize, was " + sense);
-    }
-    ObjectiveResult objective = new ObjectiveResult(new ObjectiveSpec(field(o, "quantity").asText(),
-        sense.equals("maximize")), num(o, "value"), num(o, "scale"));
-    return new GoalResult(rs, objective);
-  }
-
-  private static JsonNode field(JsonNode n, String key) {
-    JsonNode v = n.get(key);
-    if (v == null || v.isNull()) {
-      throw new IllegalArgumentException("no '" + key + "'");
-    }
-    return v;
-  }
-
-  /** A text, null if absent. */
-  private static String text(JsonNode n, String key) {
-    JsonNode v = n.get(key);
-    return v == null || v.isNull() ? null : v.asText();
-  }
-
-  /** A number, NaN if absent or null (a key an older version did not write); IllegalArgumentException if not one. */
-  private static double num(JsonNode n, String key) {
-    JsonNode v = n.get(key);
-    return v == null || v.isNull() ? Double.NaN : number(v, key);
-  }
-
-  private static double number(JsonNode v, String key) {
-    if (!v.isNumber()) {
-      throw new IllegalArgumentException("'" + key + "' is not a number: " + v);
-    }
-    return v.asDouble();
+        n.path("integration").asText("explicit"), goals, body, StrokeJson.read(n));
   }
 
   private static double finiteOrNaN(double v) {
     return Double.isFinite(v) ? v : Double.NaN;
-  }
-
-  private static Object nullIfNaN(double v) {
-    return Double.isNaN(v) ? null : v;
   }
 }

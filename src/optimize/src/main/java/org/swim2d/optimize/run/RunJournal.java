@@ -158,7 +158,7 @@ public final class RunJournal implements SearchListener, AutoCloseable {
       best = evaluator.evaluate(result.bestVector());
       terms = RunRecord.termsOf(best);
       if (!best.goals().isEmpty()) {
-        goals = new java.util.LinkedHashMap<>(EvaluationRecord.goalsMap(best.goals(), best.blownUp()));
+        goals = new java.util.LinkedHashMap<>(GoalsJson.map(best.goals(), best.blownUp()));
         goals.put("stepCheck", StepCheck.of(evaluator).record(result.bestVector()));
       }
       dir.writeParams(record.character().layout(), result.bestVector(), record.metadata(result.best().get()));
