@@ -88,7 +88,7 @@ class SubstepsCommandTest {
         .findFirst().orElseThrow().substring("# fluid: ".length());
     assertEquals(true, fluidLine.endsWith("60 Hz, implicit drag"), fluidLine);
     assertEquals(org.swim2d.physics.Integration.IMPLICIT,
-        org.swim2d.optimize.run.RunRecord.fromDescription(fluidLine, null).orElseThrow().world().integration(),
+        org.swim2d.optimize.run.FluidLine.parse(fluidLine, null).orElseThrow().world().integration(),
         "params.csv reads back as it was written");
   }
 }
