@@ -20,6 +20,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.ScopeType;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine;
 
@@ -38,7 +39,9 @@ import picocli.CommandLine;
  * java -jar dist/swim-report.jar gallery --runs runs/gallery --docs docs   # the table of docs/gallery.md
  * </pre>
  */
-@Command(name = "swim-report", mixinStandardHelpOptions = true, versionProvider = SwimReport.Version.class,
+// INHERIT: every subcommand gets -h/--help and -V too (a required option must not make --help bad input).
+@Command(name = "swim-report", scope = ScopeType.INHERIT, mixinStandardHelpOptions = true,
+    versionProvider = SwimReport.Version.class,
     subcommands = {SwimReport.Best.class, SwimReport.Report.class, SwimReport.Corrections.class,
         SwimReport.Morphology.class, SwimReport.Goal.class, SwimReport.HumanBarCommand.class,
         SwimReport.Gallery.class},
@@ -68,7 +71,10 @@ public final class SwimReport implements Runnable {
   /** The same with the given streams (tests). */
   public static int execute(java.io.PrintStream stdout, java.io.PrintStream stderr, String... args) {
     CommandLine cl = new CommandLine(new SwimReport());
-    cl.addSubcommand("stroke-plots", new StrokePlots()); // also its own main, as it always was
+    // also its own main, as it always was; here its usage line names it by its word
+    CommandLine strokePlots = new CommandLine(new StrokePlots());
+    strokePlots.getCommandSpec().name("stroke-plots");
+    cl.addSubcommand("stroke-plots", strokePlots);
     return POLICY.execute(cl, stdout, stderr, args);
   }
 

@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
+import org.junit.jupiter.params.provider.ValueSource;
 
 /** swim-report follows swim-optimize's error policy: one line, status 2, nothing written, no usage dump. */
 class ReportErrorsTest {
@@ -48,5 +49,18 @@ class ReportErrorsTest {
     assertFalse(err.contains("Exception"), err);
     assertEquals("", r.out());
     assertFalse(Files.exists(out), "nothing written");
+  }
+
+  /** A subcommand's required options do not make {@code --help} or {@code -V} bad input. */
+  @ParameterizedTest(name = "[{index}] {0}")
+  @ValueSource(strings = {"best", "report", "corrections", "morphology", "goal", "human-bar", "gallery",
+      "stroke-plots"})
+  void everyCommandHasHelpAndVersion(String command) {
+    ReportCli.Run help = ReportCli.report(command, "--help");
+    assertEquals(0, help.status(), help.err());
+    assertTrue(help.out().startsWith("Usage: swim-report " + command), help.out());
+    ReportCli.Run version = ReportCli.report(command, "-V");
+    assertEquals(0, version.status(), version.err());
+    assertTrue(version.out().startsWith("swim-report"), version.out());
   }
 }
