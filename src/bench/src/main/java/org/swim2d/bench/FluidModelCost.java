@@ -11,7 +11,7 @@ import org.swim2d.physics.FluidModel;
 /**
  * The fluid models' cost: a case's episode steps in the paper's fluid and in the hydrodynamic model against bare
  * JBox2D stepping the same bodies and joints as many steps, interleaved in one warm JVM (each round one of each, in
- * rotating order), timing only the steps. Prints medians and the median over rounds of each round's ratio.
+ * rotating order), timing only the steps, the fluid's record of the last step off as in the optimizer's evaluations. Prints medians and the median over rounds of each round's ratio.
  *
  * <p>Usage: {@code FluidModelCost [seconds] [case...]}; output {@code COST case paper_ms hydro_ms bare_ms
  * paper/bare hydro/bare hydro/paper rounds}.
@@ -63,6 +63,7 @@ public final class FluidModelCost {
 
   private static double steps(Evaluator e, double[] x, int steps) {
     Episode episode = e.newEpisode(x);
+    episode.world().fluid().setRecording(false); // as the optimizer's evaluations run it
     long t0 = System.nanoTime();
     episode.run(steps);
     double ms = (System.nanoTime() - t0) / 1e6;

@@ -242,6 +242,7 @@ public final class FluidController {
     friction.clear();
     double sinStall = hydrodynamic ? StrictMath.sin(fluid.stallAngle()) : 0;
     double cosStall = hydrodynamic ? StrictMath.cos(fluid.stallAngle()) : 1;
+    int slot = 0; // each registered fixture's place in this walk, for the ellipses kept from step to step
     for (int b = 0; b < bodyCount; b++) {
       Body body = bodies[b];
       if (hydrodynamic || implicit) {
@@ -266,7 +267,7 @@ public final class FluidController {
       dragY = 0;
       dragTorque = 0;
       for (Fixture f = body.getFixtureList(); f != null; f = f.getNext()) {
-        applyToFixture(body, b, f, fluid, gravity, sinStall, cosStall);
+        applyToFixture(body, b, f, fluid, gravity, sinStall, cosStall, slot++);
       }
       if (implicit) {
         implicitDrag(body, b);
@@ -468,7 +469,7 @@ public final class FluidController {
   }
 
   private void applyToFixture(Body body, int index, Fixture fixture, FluidParams fluid, double gravity,
-                              double sinStall, double cosStall) {
+                              double sinStall, double cosStall, int slot) {
     Shape shape = fixture.getShape();
     Transform xf = body.getTransform();
     double c = xf.q.c;
@@ -530,7 +531,7 @@ public final class FluidController {
       velocityY[i] = linear.y + w * (chainX[i] - center.x) - flowUp; // - 0 leaves a still fluid's bits
     }
     if (fluid.model() == FluidModel.HYDRODYNAMIC) {
-      if (hydro.ellipse(shape)) {
+      if (hydro.ellipse(shape, slot)) {
         double wet = Math.min(1, area / hydro.fullArea());
         for (int i = 0; i + 1 < m; i++) {
           hydroEdge(body, index, i, fluid, 2 * hydro.semiMajor());

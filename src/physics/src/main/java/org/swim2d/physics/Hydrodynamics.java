@@ -1,5 +1,6 @@
 package org.swim2d.physics;
 
+import java.util.Arrays;
 import org.jbox2d.collision.shapes.CircleShape;
 import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.collision.shapes.Shape;
@@ -21,6 +22,10 @@ final class Hydrodynamics {
   static final double TRANSITION_RE = 5e5;
 
   private final Vec2 point = new Vec2();
+  // The equivalent ellipse of each fixture slot (FluidController's walk order), kept with the shape it is of:
+  // centre, axis, semi-axes, area (7 each).
+  private Shape[] keptShape = new Shape[16];
+  private double[] kept = new double[7 * 16];
   private final Vec2 force = new Vec2();
 
   // The fixture's equivalent ellipse, in the body frame: centre, unit major axis, semi-axes, full area.
@@ -51,6 +56,36 @@ final class Hydrodynamics {
    * The fixture's equivalent ellipse: principal axes of its area's second moments, semi-axes its half extents along
    * them (a box L x t gives L/2 and t/2; a circle its radius). False for shapes without area.
    */
+  boolean ellipse(Shape shape, int slot) {
+    if (slot < keptShape.length && keptShape[slot] == shape) { // a fixture's shape is fixed: kept from the last step
+      int k = 7 * slot;
+      localCx = kept[k];
+      localCy = kept[k + 1];
+      localUx = kept[k + 2];
+      localUy = kept[k + 3];
+      semiMajor = kept[k + 4];
+      semiMinor = kept[k + 5];
+      fullArea = kept[k + 6];
+      return fullArea > 0;
+    }
+    boolean has = ellipse(shape);
+    if (slot >= keptShape.length) {
+      keptShape = Arrays.copyOf(keptShape, Math.max(2 * keptShape.length, slot + 1));
+      kept = Arrays.copyOf(kept, 7 * keptShape.length);
+    }
+    keptShape[slot] = shape;
+    int k = 7 * slot;
+    kept[k] = localCx;
+    kept[k + 1] = localCy;
+    kept[k + 2] = localUx;
+    kept[k + 3] = localUy;
+    kept[k + 4] = semiMajor;
+    kept[k + 5] = semiMinor;
+    kept[k + 6] = has ? fullArea : 0;
+    return has;
+  }
+
+  /** {@link #ellipse(Shape, int)} without keeping it. */
   boolean ellipse(Shape shape) {
     if (shape.getType() == ShapeType.CIRCLE) {
       CircleShape c = (CircleShape) shape;

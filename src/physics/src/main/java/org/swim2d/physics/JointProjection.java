@@ -24,8 +24,14 @@ import org.jbox2d.dynamics.joints.RevoluteJoint;
  * @implNote Not thread-safe; one per {@link FluidController}.
  */
 final class JointProjection {
-  /** Gauss-Seidel sweeps over the joints per physics step. */
-  static final int ITERATIONS = 24;
+  /**
+   * Gauss-Seidel sweeps over the joints per physics step, as many as JBox2D's velocity iterations: 24 change the
+   * gallery's speeds at 60 x 16 by at most 0.2 % (the tadpoleGait's by 3 %, as much as any step change moves it) and
+   * cost a tenth more of the step.
+   */
+  static final int ITERATIONS = 8;
+  /** A sweep in which no joint is off by more than this (m/s, rad/s; float rounding of 1 m/s is 6e-8) ends it. */
+  static final double SETTLED = 1e-8;
 
   private int count;
   private RevoluteJoint[] joints = new RevoluteJoint[8];
@@ -39,8 +45,10 @@ final class JointProjection {
   // [2..4] K_A^-1 e_w, [5..7] K_B^-1 e_w, [8] on (1) or off (0), [9, 10] the bounds of the accumulated impulse
   // (the servo's torque limit, a limit's one-sided push), [11] the accumulated impulse.
   private double[] angular = new double[8 * Q];
+  private double[] fixed = new double[8 * 2]; // per joint the immovable ends' part of the anchors' relative velocity
   private final Vec2 anchor = new Vec2();
   private final double[] rel = new double[2];
+  private double change; // the largest joint error the current sweep met
 
   private static final int P = 22;
   private static final int Q = 12;
@@ -64,9 +72,13 @@ final class JointProjection {
       prepare(j, invK, raw, turnCos, turnSin, dt);
     }
     for (int it = 0; it < ITERATIONS; it++) {
+      change = 0;
       for (int j = 0; j < count; j++) {
         solveAngular(j, v);
         solvePoint(j, v);
+      }
+      if (change < SETTLED) {
+        break; // no joint was off by more than float rounding of the velocities
       }
     }
   }
@@ -112,6 +124,7 @@ final class JointProjection {
     endB = Arrays.copyOf(endB, n);
     point = Arrays.copyOf(point, n * P);
     angular = Arrays.copyOf(angular, n * Q);
+    fixed = Arrays.copyOf(fixed, n * 2);
   }
 
   /** r = R (local anchor - local centre), with body i's orientation at the step's start. */
@@ -180,6 +193,16 @@ final class JointProjection {
     relative(j, raw);
     point[p] = rel[0];
     point[p + 1] = rel[1];
+    fixed[2 * j] = 0;
+    fixed[2 * j + 1] = 0;
+    if (endB[j] < 0) {
+      fixed[2 * j] += velocityX(-1, joint.getBodyB(), raw, point[p + 9]);
+      fixed[2 * j + 1] += velocityY(-1, joint.getBodyB(), raw, point[p + 8]);
+    }
+    if (endA[j] < 0) {
+      fixed[2 * j] -= velocityX(-1, joint.getBodyA(), raw, point[p + 7]);
+      fixed[2 * j + 1] -= velocityY(-1, joint.getBodyA(), raw, point[p + 6]);
+    }
 
     angular[q] = turn(j, raw);
     angular[q + 1] = s > 0 ? 1 / s : 0;
@@ -240,30 +263,45 @@ final class JointProjection {
     if (angular[q + 8] == 0 || angular[q + 1] == 0) {
       return;
     }
-    double tau = -(turn(j, v) - angular[q]) * angular[q + 1];
+    double error = turn(j, v) - angular[q];
+    double tau = -error * angular[q + 1];
     double old = angular[q + 11];
     double total = Math.max(angular[q + 9], Math.min(angular[q + 10], old + tau));
     tau = total - old;
     angular[q + 11] = total;
+    if (tau != 0) {
+      change = Math.max(change, Math.abs(error));
+    }
     apply(endB[j], v, angular, q + 5, tau, 1);
     apply(endA[j], v, angular, q + 2, tau, -1);
   }
 
   private void solvePoint(int j, double[] v) {
     int p = j * P;
-    relative(j, v);
-    double ex = rel[0] - point[p];
-    double ey = rel[1] - point[p + 1];
+    int a = endA[j];
+    int b = endB[j];
+    // The anchors' relative velocity (an immovable end's part is constant: in fixed[2j, 2j + 1]).
+    double relX = fixed[2 * j];
+    double relY = fixed[2 * j + 1];
+    if (b >= 0) {
+      relX += v[3 * b] - v[3 * b + 2] * point[p + 9];
+      relY += v[3 * b + 1] + v[3 * b + 2] * point[p + 8];
+    }
+    if (a >= 0) {
+      relX -= v[3 * a] - v[3 * a + 2] * point[p + 7];
+      relY -= v[3 * a + 1] + v[3 * a + 2] * point[p + 6];
+    }
+    double ex = relX - point[p];
+    double ey = relY - point[p + 1];
     double px = -(point[p + 2] * ex + point[p + 3] * ey);
     double py = -(point[p + 4] * ex + point[p + 5] * ey);
-    int b = endB[j];
+    change = Math.max(change, Math.abs(ex) + Math.abs(ey));
     if (b >= 0) {
       int x = p + 16;
       v[3 * b] += point[x] * px + point[x + 1] * py;
       v[3 * b + 1] += point[x + 2] * px + point[x + 3] * py;
       v[3 * b + 2] += point[x + 4] * px + point[x + 5] * py;
     }
-    int a = endA[j];
     if (a >= 0) {
       int x = p + 10;
       v[3 * a] -= point[x] * px + point[x + 1] * py;

@@ -10,7 +10,7 @@ import org.junit.jupiter.api.Test;
  * self-propelled eel settles at a mean speed 0.77 times the wave's (their abstract), here lambda = L = 1 m and
  * T = 1 s, so 0.77 L/s. The model's swimmer ({@link Anguilliform}: ten servo-driven boxes, neutrally buoyant,
  * Re = L^2 / (T nu) = 7142 as in Kern and Koumoutsakos 2006 and Gazzola et al. 2011, who took this wave from Carling
- * et al.) swims at 0.285 L/s, 63 % slower: a stateless model without a wake. This test pins that error, so a change
+ * et al.) swims at 0.286 L/s, 63 % slower: a stateless model without a wake. This test pins that error, so a change
  * to the model that moves it shows here.
  */
 class UndulatingSwimmerTest {
@@ -20,7 +20,7 @@ class UndulatingSwimmerTest {
   void theCarlingSwimmerCruisesAtAThirdOfThePublishedSpeed() {
     Anguilliform a = new Anguilliform(WorldSettings.defaults().withSubsteps(16), JointedAddedMassTest.WATER, 10, 1f);
     double u = a.cruise(8, 3);
-    // Measured 0.2854 L/s at 60 x 16 (0.2851 at 60 x 32): -63 % against 0.77.
+    // Measured 0.2860 L/s at 60 x 16 (0.2853 at 60 x 32): -63 % against 0.77.
     double error = (u - PUBLISHED) / PUBLISHED;
     assertEquals(-0.63, error, 0.02, "speed " + u + " L/s");
   }
