@@ -20,6 +20,7 @@ PRINT=0
 STROKES=(
   "tadpoleGaitCourse|-|params/tadpoleGaitCourse.csv|--speed 0.4|0.18"
   "eelCourse|-|params/eelCourse.csv|--speed 0.4|0.08"
+  "eelCourse|steer|params/eelCourse_steer.csv|-|0.08"
   "fishGaitCourse|steer|params/fishGaitCourse_steer.csv|-|0.2"
   "turtle|steer|params/turtle_steer.csv|-|0.08"
   "manta|steer|params/manta_steer.csv|-|0.06"
