@@ -4,7 +4,13 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import java.nio.file.Paths;
 import org.swim2d.control.Episode;
+import org.swim2d.control.EpisodeSettings;
+import org.swim2d.control.load.CharacterLibrary;
+import org.swim2d.control.spec.CharacterSpec;
+import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.physics.FluidModel;
 
@@ -13,7 +19,8 @@ import org.swim2d.physics.FluidModel;
  * JBox2D stepping the same bodies and joints as many steps, interleaved in one warm JVM (each round one of each, in
  * rotating order), timing only the steps, the fluid's record of the last step off as in the optimizer's evaluations. Prints medians and the median over rounds of each round's ratio.
  *
- * <p>Usage: {@code FluidModelCost [seconds] [case...]}; output {@code COST case paper_ms hydro_ms bare_ms
+ * <p>Usage: {@code FluidModelCost [seconds] [case...]}, a case a {@link BenchCase} or {@code character=params.csv}
+ * (its default experiment at its own settings, e.g. a gallery creature's 60 Hz x 16, 300 control steps); output {@code COST case paper_ms hydro_ms bare_ms
  * paper/bare hydro/bare hydro/paper rounds}.
  */
 public final class FluidModelCost {
@@ -23,24 +30,44 @@ public final class FluidModelCost {
 
   public static void main(String[] args) {
     double seconds = args.length > 0 ? Double.parseDouble(args[0]) : 8;
-    List<BenchCase> cases = new ArrayList<>();
-    for (int i = 1; i < args.length; i++) {
-      cases.add(BenchCase.of(args[i]));
-    }
+    List<String> cases = new ArrayList<>(Arrays.asList(args).subList(Math.min(1, args.length), args.length));
     if (cases.isEmpty()) {
-      cases.addAll(Arrays.asList(BenchCase.values()));
+      for (BenchCase c : BenchCase.values()) {
+        cases.add(c.id);
+      }
     }
-    for (BenchCase c : cases) {
-      measure(c, seconds);
+    for (String c : cases) {
+      if (c.contains("=")) {
+        measure(subject(c), seconds);
+      } else {
+        BenchCase.Fixture f = BenchCase.of(c).load();
+        measure(new Subject(c, f.spec(), f.experiment(), f.settings(), f.params(), f.steps()), seconds);
+      }
     }
   }
 
-  private static void measure(BenchCase c, double seconds) {
-    BenchCase.Fixture f = c.load();
+  /** What is timed: a character's experiment, its episode settings, a stroke and a number of control steps. */
+  private record Subject(String id, CharacterSpec spec, ExperimentSpec experiment, EpisodeSettings settings,
+      double[] params, int steps) {}
+
+  /**
+   * {@code character=params.csv}: the character's default experiment at its own settings (a gallery experiment's
+   * 60 Hz x 16), 300 control steps (5 s).
+   */
+  private static Subject subject(String arg) {
+    String[] kv = arg.split("=", 2);
+    CharacterSpec spec = CharacterLibrary.locate().load(kv[0]);
+    ExperimentSpec e = spec.experiment(null);
+    double[] x = ParameterFile.read(Paths.get(kv[1]), spec.layout()).toArray();
+    return new Subject(kv[0], spec, e, EpisodeSettings.of(e), x, 300);
+  }
+
+  private static void measure(Subject f, double seconds) {
     int steps = f.steps();
-    Evaluator paper = f.evaluator();
+    EpisodeSettings own = f.settings();
+    Evaluator paper = new Evaluator(f.spec(), f.experiment(), own.withFluid(own.fluid().withModel(FluidModel.PAPER)));
     Evaluator hydro = new Evaluator(f.spec(), f.experiment(),
-        f.settings().withFluid(f.settings().fluid().withModel(FluidModel.HYDRODYNAMIC)));
+        own.withFluid(own.fluid().withModel(FluidModel.HYDRODYNAMIC)));
     List<double[]> rounds = new ArrayList<>();
     long end = System.nanoTime() + (long) (seconds * 1e9);
     for (int round = 0; System.nanoTime() < end || rounds.size() < 5; round++) {
@@ -56,7 +83,7 @@ public final class FluidModelCost {
     double[] p = column(rounds, r -> r[0]);
     double[] h = column(rounds, r -> r[1]);
     double[] b = column(rounds, r -> r[2]);
-    System.out.printf(Locale.ROOT, "COST\t%s\t%.4f\t%.4f\t%.4f\t%.3f\t%.3f\t%.3f\t%d%n", c.id, median(p), median(h),
+    System.out.printf(Locale.ROOT, "COST\t%s\t%.4f\t%.4f\t%.4f\t%.3f\t%.3f\t%.3f\t%d%n", f.id(), median(p), median(h),
         median(b), median(column(rounds, r -> r[0] / r[2])), median(column(rounds, r -> r[1] / r[2])),
         median(column(rounds, r -> r[1] / r[0])), rounds.size());
   }
@@ -74,8 +101,8 @@ public final class FluidModelCost {
     return ms;
   }
 
-  private static double bare(BenchCase.Fixture f, int steps) {
-    BareWorld w = f.bareQuiet();
+  private static double bare(Subject f, int steps) {
+    BareWorld w = BareWorld.build(f.spec(), f.settings(), f.settings().world(), true);
     long t0 = System.nanoTime();
     sink += w.run(steps);
     return (System.nanoTime() - t0) / 1e6;
