@@ -14,7 +14,8 @@ public interface Enough {
   /**
    * A constrained search's end: its best is feasible and the restart's best feasible value stopped improving (the
    * settings' {@link Stagnation} test) or the restart ended by its own tests, other than a step size that grew
-   * past TolUpX: a restart that diverged did not settle (on a course, whose finish times come in plateaus, CMA-ES
+   * past TolUpX or a population that stayed off the feasible side ({@link RestartResult#diverged}): a restart that
+   * diverged did not settle (on a course, whose finish times come in plateaus, CMA-ES
    * widens its step until TolUpX ends the restart long before the objective settles), so the next one starts.
    */
   Enough FEASIBLE_AND_SETTLED =

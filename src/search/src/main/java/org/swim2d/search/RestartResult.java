@@ -76,9 +76,13 @@ public record RestartResult(
     return bestX.stream().mapToDouble(Double::doubleValue).toArray();
   }
 
-  /** Whether a standard deviation grown past TolUpX ended it: it ended without settling. */
+  /**
+   * Whether it ended without settling: a standard deviation grown past TolUpX, or a population that stayed off the
+   * feasible side for more than the stagnation window after the best was feasible.
+   */
   public boolean diverged() {
-    return stopConditions.stream().anyMatch(w -> w.startsWith(HansenCma.TOL_UP_X_WORDS));
+    return stopConditions.stream().anyMatch(w -> w.startsWith(HansenCma.TOL_UP_X_WORDS)
+        || w.startsWith(RestartRun.NO_FEASIBLE_WORDS));
   }
 
   /** Whether this restart ran to its end (it is kept on resume). */

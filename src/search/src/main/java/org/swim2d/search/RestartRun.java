@@ -16,6 +16,9 @@ import java.util.Optional;
  * stagnation test. A cancel stops the restart before its next ask (a generation, or one Commons candidate).
  */
 final class RestartRun {
+  /** How the words of a restart begin that ended because its population stayed off the feasible side. */
+  static final String NO_FEASIBLE_WORDS = "Stagnation: no feasible candidate";
+
   private final RestartPlan plan;
   private final SearchRun search;
   private final RestartState resumeFrom;
@@ -138,6 +141,15 @@ final class RestartRun {
       return Optional.of(new StopCondition(StopCriterion.TIMEOUT, s.maxSeconds(),
           "Timeout: the search used its " + s.maxSeconds() + " s" + where));
     }
+    if (stagnation.on() && t.infeasibleStreak > stagnation.generations()) {
+      // A feasible best, then more than a window of generations without a feasible candidate: the constraint handler
+      // had a whole window to bring the population back to the feasible side and did not (its penalties grow only
+      // while every candidate violates the same requirement), so the restart stagnates. Its feasible best did not
+      // settle, though: like a diverged restart it lets the next one start (RestartResult#diverged).
+      return Optional.of(new StopCondition(StopCriterion.STAGNATION, stagnation.generations(),
+          NO_FEASIBLE_WORDS + " in the last " + t.infeasibleStreak + " generations, more than the window of "
+              + stagnation.generations() + where));
+    }
     if (stagnated) {
       return Optional.of(new StopCondition(StopCriterion.STAGNATION, stagnation.generations(),
           "Stagnation: the best " + (t.recentFeasible ? "value" : "total violation") + " improved by at most "
@@ -167,6 +179,8 @@ final class RestartRun {
     private List<Double> recent = List.of();
     /** Whether {@link #recent} holds objective values (the best feasible) or total violations (none yet). */
     private boolean recentFeasible;
+    /** Once the best is feasible, the generations in a row, up to the last, without a feasible candidate. */
+    private int infeasibleStreak;
     private boolean atBoundary;
     private final List<double[]> generationX = new ArrayList<>();
     private final List<Evaluation> generation = new ArrayList<>();
@@ -185,6 +199,7 @@ final class RestartRun {
       best = s.best();
       recent = s.recent();
       recentFeasible = best != null && best.evaluation().feasible(); // the window was pushed with this best
+      infeasibleStreak = s.infeasibleStreak();
       atBoundary = true;
     }
 
@@ -248,10 +263,14 @@ final class RestartRun {
       }
       if (!feasible || sampledFeasible) {
         recent = stagnation().push(recent, feasible ? value : best.evaluation().violation());
+        infeasibleStreak = 0;
+      } else {
+        infeasibleStreak++; // bounded by the window (searchStop): the exemption is for a handler at work
       }
       atBoundary = true;
       engine.state().ifPresent(s -> search.listener().onCheckpoint(new RestartState(plan.restart(), plan.seed(),
-          plan.population(), s, penalised, undefined, best, recent, transform.state(), plan, causes)));
+          plan.population(), s, penalised, undefined, best, recent, transform.state(), plan, causes,
+          infeasibleStreak)));
     }
   }
 

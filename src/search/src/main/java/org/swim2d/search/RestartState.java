@@ -22,22 +22,31 @@ import java.util.Objects;
  * @param plan how the restart was set up (BIPOP's schedule included), checked on resume; null in a checkpoint
  *     written before plans existed (then the settings' plan for its index)
  * @param causes the penalised evaluations so far by cause ({@link RestartResult#causes})
+ * @param infeasibleStreak once the best is feasible, the generations in a row, up to the last, that sampled no
+ *     feasible candidate (0 before); more than the stagnation window of them end the restart
  */
 public record RestartState(int restart, long seed, int population, CmaState engine, long penalised,
     long undefined, Incumbent best, List<Double> recent, List<Double> transform, RestartPlan plan,
-    Map<String, Long> causes) {
+    Map<String, Long> causes, int infeasibleStreak) {
   public RestartState {
     causes = Causes.copy(causes, penalised);
     Objects.requireNonNull(engine, "engine");
     Objects.requireNonNull(best, "best");
     recent = List.copyOf(recent);
     transform = List.copyOf(transform);
-    if (restart < 0 || population != engine.lambda() || penalised < 0 || undefined < 0 || undefined > penalised) {
+    if (restart < 0 || population != engine.lambda() || penalised < 0 || undefined < 0 || undefined > penalised
+        || infeasibleStreak < 0 || infeasibleStreak > 0 && !best.evaluation().feasible()) {
       throw new IllegalArgumentException("inconsistent restart state " + restart);
     }
     if (plan != null && (plan.restart() != restart || plan.seed() != seed || plan.population() != population)) {
       throw new IllegalArgumentException("restart state " + restart + " does not match its plan");
     }
+  }
+
+  /** A state without an infeasible streak (none, or a checkpoint written before it was kept: 0). */
+  public RestartState(int restart, long seed, int population, CmaState engine, long penalised, long undefined,
+      Incumbent best, List<Double> recent, List<Double> transform, RestartPlan plan, Map<String, Long> causes) {
+    this(restart, seed, population, engine, penalised, undefined, best, recent, transform, plan, causes, 0);
   }
 
   /** A state without causes counted. */

@@ -18,7 +18,8 @@ import java.util.Objects;
  *     the predicate is asked once more then, and if it holds, no other restart starts
  * @param diverged whether the restart has just ended because a standard deviation grew beyond its start's TolUpX
  *     times ({@link StopCriterion#TOL_UP_X}): it ended without settling, e.g. on a plateau of equal values where
- *     CMA-ES widens its step (false while it runs)
+ *     CMA-ES widens its step, or because its population stayed off the feasible side for more than the
+ *     stagnation window after its best was feasible (false while it runs)
  */
 record SearchProgress(int restart, long generation, long evaluations, Evaluation restartBest,
     Evaluation searchBest, boolean stagnated, boolean ended, boolean diverged) {

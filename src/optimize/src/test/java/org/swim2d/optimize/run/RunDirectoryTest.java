@@ -278,15 +278,49 @@ class RunDirectoryTest {
             org.swim2d.search.Evaluation.of(0.14, -0.5, 1e-3)), List.of(0.14, 0.2), List.of(0.1, 3.0), plan);
     CheckpointSlots.write(run.folder(), state);
     assertEquals(List.of(state), CheckpointSlots.states(run.folder()), "every part, bit for bit");
+    Path slot = run.file("state/restart-2.1.json");
+    var json = new com.fasterxml.jackson.databind.ObjectMapper();
+    assertEquals("swim2d-checkpoint/3", json.readTree(slot.toFile()).get("format").asText());
+
+    // A feasible best and a stretch of generations without a feasible candidate since: the count reads back.
+    var streak = new org.swim2d.search.RestartState(2, 77, 6, cma.snapshot(), 1, 1,
+        new org.swim2d.search.Incumbent(List.of(0.1, 0.2, 0.3), org.swim2d.search.Evaluation.of(0.14, -0.5, 0)),
+        List.of(0.14, 0.2), List.of(0.1, 3.0), plan, java.util.Map.of("joint", 1L), 7);
+    CheckpointSlots.write(run.folder(), streak);
+    assertEquals(List.of(streak), CheckpointSlots.states(run.folder()));
+    assertEquals(7, json.readTree(slot.toFile()).get("restart").get("infeasibleStreak").asInt());
+
+    // Format 2 (before the streak was kept): none counted; and one of format 2 written before causes were counted.
+    var tree2 = (com.fasterxml.jackson.databind.node.ObjectNode) json.readTree(slot.toFile());
+    tree2.put("format", "swim2d-checkpoint/2");
+    tree2.remove("digest");
+    ((com.fasterxml.jackson.databind.node.ObjectNode) tree2.get("restart")).remove("infeasibleStreak");
+    tree2.put("digest", Digests.of(json.writeValueAsBytes(tree2)));
+    Files.writeString(slot, tree2.toString());
+    var two = CheckpointSlots.states(run.folder()).get(0);
+    assertEquals(0, two.infeasibleStreak());
+    assertEquals(new org.swim2d.search.RestartState(2, 77, 6, cma.snapshot(), 1, 1, streak.best(), streak.recent(),
+        streak.transform(), plan, streak.causes(), 0), two, "every other part as written");
+    tree2.remove("digest");
+    ((com.fasterxml.jackson.databind.node.ObjectNode) tree2.get("restart")).remove("causes");
+    tree2.put("digest", Digests.of(json.writeValueAsBytes(tree2)));
+    Files.writeString(slot, tree2.toString());
+    assertEquals(java.util.Map.of(), CheckpointSlots.states(run.folder()).get(0).causes());
+    tree2.put("format", "swim2d-checkpoint/3");
+    tree2.remove("digest");
+    tree2.put("digest", Digests.of(json.writeValueAsBytes(tree2)));
+    Files.writeString(slot, tree2.toString());
+    InputException missing = assertThrows(InputException.class, () -> CheckpointSlots.states(run.folder()));
+    assertTrue(missing.getMessage().contains("damaged checkpoint"), "format 3 has every field: " + missing);
+    CheckpointSlots.write(run.folder(), state);
 
     // Format 1 (before the search kept its own part): the engine's best is the restart's.
-    Path slot = run.file("state/restart-2.1.json");
     var tree = (com.fasterxml.jackson.databind.node.ObjectNode) new com.fasterxml.jackson.databind.ObjectMapper()
         .readTree(slot.toFile());
     tree.put("format", "swim2d-checkpoint/1");
     tree.remove(List.of("digest", "historyDigest")); // format 1 carried no sums
     ((com.fasterxml.jackson.databind.node.ObjectNode) tree.get("restart")).remove(List.of("best", "recent",
-        "transform", "plan", "causes"));
+        "transform", "plan", "causes", "infeasibleStreak"));
     Files.writeString(slot, tree.toString());
     var old = CheckpointSlots.states(run.folder()).get(0);
     assertEquals(new org.swim2d.search.RestartState(2, 77, 6, cma.snapshot(), 1, 1), old);
