@@ -34,11 +34,13 @@ class ShippedStrokesBlowUpTest {
    * JBox2D's rotation cap with their smallest body (the eel's 12-g tail tip within 0.3 s, the tadpole's 55-g fin at
    * 9.6 s, near its last waypoint); the turtle's and the manta's steering strokes, made at 60 x 1 before the
    * detector, tear a joint apart (turtle) and hit the cap (manta) there and swim clean at their experiment's default
-   * step and at half of it (ShippedSteerStrokeTest, docs/steering.md); a stroke taken off this list must replay
-   * clean.
+   * step and at half of it (ShippedSteerStrokeTest, docs/steering.md); the eel's steering stroke, made at the
+   * default (60 x 16, implicit drag), hits the cap at the 60 x 1 of this replay within 2 s; a stroke taken off
+   * this list must replay clean.
    */
   private static final Map<String, BlowUp> BLOWN = Map.of("eelCourse.csv", BlowUp.CAP,
-      "tadpoleGaitCourse.csv", BlowUp.CAP, "turtle_steer.csv", BlowUp.JOINT, "manta_steer.csv", BlowUp.CAP);
+      "tadpoleGaitCourse.csv", BlowUp.CAP, "turtle_steer.csv", BlowUp.JOINT, "manta_steer.csv", BlowUp.CAP,
+      "eelCourse_steer.csv", BlowUp.CAP);
   /**
    * The paper's strokes that reach a blow-up their experiment of eq.-9 weights tolerates (the original's rules):
    * the fastest paddle turns at the rotation cap, pi/2 per step, from its eighth step on.
