@@ -191,19 +191,11 @@ final class CoursesCommand implements Callable<Integer> {
   }
 
   private Disturbance disturbance() {
-    Disturbance d = Disturbance.NONE;
-    if (push != null) {
-      double[] p = FollowCommand.numbers("--push", push, 3, "T,JX,JY: when (s) and the impulse (N s)");
-      if (p[0] < 0) {
-        throw new InputException("--push: at must be >= 0 s, was " + Numbers.format(p[0]));
+    return DisturbanceWords.of(push, current, at -> {
+      if (at < 0) {
+        throw new InputException("--push: at must be >= 0 s, was " + Numbers.format(at));
       }
-      d = d.and(Disturbance.push(p[0], p[1], p[2]));
-    }
-    if (current != null) {
-      double[] c = FollowCommand.numbers("--current", current, 2, "VX,VY: the flow, m/s");
-      d = d.and(Disturbance.current(c[0], c[1]));
-    }
-    return d;
+    });
   }
 
   /** The swimmer's mass, kg (per m of the 2-D world's depth): what a push's impulse is measured against. */

@@ -181,19 +181,12 @@ final class FollowCommand implements Callable<Integer> {
 
   /** {@code experiment} with --push and --current over its own disturbance, checked against the episode's length. */
   private ExperimentSpec disturbed(ExperimentSpec experiment, double length) {
-    Disturbance d = Disturbance.NONE;
-    if (push != null) {
-      double[] p = numbers("--push", push, 3, "T,JX,JY: when (s) and the impulse (N s)");
-      if (p[0] < 0 || p[0] >= length) {
-        throw new InputException("--push: at " + Numbers.format(p[0]) + " s is not within the episode's "
+    Disturbance d = DisturbanceWords.of(push, current, at -> {
+      if (at < 0 || at >= length) {
+        throw new InputException("--push: at " + Numbers.format(at) + " s is not within the episode's "
             + Numbers.format(length) + " s");
       }
-      d = d.and(Disturbance.push(p[0], p[1], p[2]));
-    }
-    if (current != null) {
-      double[] c = numbers("--current", current, 2, "VX,VY: the flow, m/s");
-      d = d.and(Disturbance.current(c[0], c[1]));
-    }
+    });
     Disturbance own = experiment.disturbanceOrNone();
     if (own.hasPush() && !d.hasPush() && own.pushAt() >= length) {
       throw new InputException("the experiment's push at " + Numbers.format(own.pushAt()) + " s is not within the "
