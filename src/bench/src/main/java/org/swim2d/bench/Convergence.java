@@ -17,6 +17,7 @@ import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.io.ParameterFile;
 import org.swim2d.physics.FluidModel;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
@@ -26,7 +27,7 @@ import org.swim2d.physics.WorldSettings;
  *
  * <p>Usage: {@code Convergence [--model=MODEL] WORLD,WORLD,... SUBJECT...} (MODEL: the fluid model to replay in,
  * paper or hydrodynamic; default each experiment's own) where a world is
- * {@code hz:substeps[:velocity:position][:explicit|implicit]}
+ * {@code hz:substeps[:velocity:position][:explicit|implicit][:held|substep]}
  * (e.g. {@code 60:1:8:3}, {@code 60:8}) and a subject {@code character[/experiment]=params.csv}. Output lines:
  * {@code character experiment hz substeps physicsHz vel pos integration blown meanSpeed work objective held req=value(ok|NO)...
  * ms}, a course's waypoints as their reach times (s). Work is the joints' mechanical work over the episode (the work measure's sum, J); a course's episode ends at
@@ -58,8 +59,10 @@ public final class Convergence {
       WorldSettings s = WorldSettings.defaults().withHz(Double.parseDouble(f[0]))
           .withSubsteps(Integer.parseInt(f[1]));
       int n = f.length;
-      if (n > 2 && !Character.isDigit(f[n - 1].charAt(0))) {
-        s = s.withIntegration(Integration.of(f[--n]));
+      while (n > 2 && !Character.isDigit(f[n - 1].charAt(0))) {
+        String word = f[--n];
+        s = word.equals("held") || word.equals("substep") ? s.withDrive(DriveUpdate.of(word))
+            : s.withIntegration(Integration.of(word));
       }
       if (n > 2) {
         s = s.withVelocityIterations(Integer.parseInt(f[2])).withPositionIterations(Integer.parseInt(f[3]));
@@ -84,7 +87,7 @@ public final class Convergence {
         long ms = (System.nanoTime() - t0) / 1_000_000;
         StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
             "%s %s %s %d %s %d %d %s %s %.4f %.2f %.4f %s", c.id(), e.name(), num(w.hz()), w.substeps(),
-            num(w.physicsHz()), w.velocityIterations(), w.positionIterations(), w.integration().key(), r.blownUp() ? "BLOWN:" + r.blowUp() : "ok",
+            num(w.physicsHz()), w.velocityIterations(), w.positionIterations(), w.integration().key() + (w.drive() == DriveUpdate.HELD ? "" : "/" + w.drive().key()), r.blownUp() ? "BLOWN:" + r.blowUp() : "ok",
             r.meanSpeed(), work.work, r.goals().isEmpty() ? Double.NaN : r.goals().objectiveValue(),
             r.goals().isEmpty() ? "-" : r.goals().success() ? "HOLD" : "FAIL"));
         int waypoint = 0;

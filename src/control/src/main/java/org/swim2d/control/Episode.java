@@ -5,6 +5,7 @@ import java.util.List;
 import org.swim2d.control.spec.BodyPlan;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ImpossibleBodyException;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.SwimWorld;
 
 /**
@@ -21,7 +22,8 @@ import org.swim2d.physics.SwimWorld;
  * With {@code substeps} n > 1 ({@link org.swim2d.physics.WorldSettings}) steps 1 to 3 run n times per control step
  * with a physics step h = dt / n: the fluid forces from each physics step's state, the controllers' torques held
  * over the control step (applied again each physics step, since JBox2D clears them; a servo keeps its commanded
- * speed), the world step of h. The swimmers total energy and work over the physics steps and the {@link
+ * speed) or, in a world of {@link DriveUpdate#SUBSTEP} drive, computed again at each sub-step k for time t + k h
+ * ({@link Swimmer#redrive}), the world step of h. The swimmers total energy and work over the physics steps and the {@link
  * PhysicsObserver}s see each; the {@link StepObserver}s see the control step.
  *
  * The same inputs give bit-identical results: every episode builds its own world, and the per-step path uses
@@ -130,6 +132,7 @@ public final class Episode {
     }
     int n = world.substeps();
     double h = world.physicsDt();
+    boolean redrive = world.settings().drive() == DriveUpdate.SUBSTEP; // only read when n > 1
     for (int k = 0; k < n; k++) {
       substep = k;
       world.applyFluidForces();
@@ -139,6 +142,11 @@ public final class Episode {
         }
         for (StepObserver o : observerArray) {
           o.beforeStep(this);
+        }
+      } else if (redrive) {
+        double t = time + k * h;
+        for (Swimmer s : swimmers) {
+          s.redrive(t);
         }
       } else {
         for (Swimmer s : swimmers) {

@@ -161,6 +161,16 @@ public final class Swimmer {
     stepWork = 0;
     stepPositiveWork = 0;
     sensed = 0;
+    redrive(t);
+  }
+
+  /**
+   * Within a control step {@link #actuate} began, before another of its physics steps (a world of {@link
+   * org.swim2d.physics.DriveUpdate#SUBSTEP} drive): computes and applies every joint torque again for time {@code t}
+   * (s) with the root's state now, keeping the step's totals and its set-point. The energy the next {@link #sense}
+   * adds is that of these torques. Allocates nothing.
+   */
+  public void redrive(double t) {
     double sum = 0;
     double signedPd = 0;
     double motors = 0;

@@ -20,10 +20,12 @@ package org.swim2d.physics;
  * @param substeps           physics steps per control step, 1 to {@link #MAX_SUBSTEPS}, with {@code hz * substeps}
  *     at most {@link #MAX_PHYSICS_HZ}
  * @param integration        how a physics step integrates the paper's drag (the original's: explicit)
+ * @param drive              where the swimmers' drives are evaluated: once per control step (the original's: held)
+ *     or at every physics sub-step
  */
 public record WorldSettings(double hz, int velocityIterations, int positionIterations, boolean warmStarting,
                             boolean continuousCollision, boolean allowSleep, double gravityY, int substeps,
-                            Integration integration) {
+                            Integration integration, DriveUpdate drive) {
   /** Most physics steps per control step. */
   public static final int MAX_SUBSTEPS = 100;
   /** Highest physics rate, steps per second: beyond it an episode of minutes takes hours. */
@@ -50,6 +52,14 @@ public record WorldSettings(double hz, int velocityIterations, int positionItera
           + " Hz, but was " + hz + " x " + substeps);
     }
     java.util.Objects.requireNonNull(integration, "integration");
+    java.util.Objects.requireNonNull(drive, "drive");
+  }
+
+  /** The original's held drive. */
+  public WorldSettings(double hz, int velocityIterations, int positionIterations, boolean warmStarting,
+      boolean continuousCollision, boolean allowSleep, double gravityY, int substeps, Integration integration) {
+    this(hz, velocityIterations, positionIterations, warmStarting, continuousCollision, allowSleep, gravityY, substeps,
+        integration, DriveUpdate.HELD);
   }
 
   /** The original's explicit drag. */
@@ -66,7 +76,7 @@ public record WorldSettings(double hz, int velocityIterations, int positionItera
   }
 
   public static WorldSettings defaults() {
-    return new WorldSettings(60, 8, 3, true, true, true, -10, 1, Integration.EXPLICIT);
+    return new WorldSettings(60, 8, 3, true, true, true, -10, 1, Integration.EXPLICIT, DriveUpdate.HELD);
   }
 
   /** Control step in seconds, 1 / hz. */
@@ -86,46 +96,51 @@ public record WorldSettings(double hz, int velocityIterations, int positionItera
 
   public WorldSettings withHz(double h) {
     return new WorldSettings(h, velocityIterations, positionIterations, warmStarting, continuousCollision,
-        allowSleep, gravityY, substeps, integration);
+        allowSleep, gravityY, substeps, integration, drive);
   }
 
   public WorldSettings withVelocityIterations(int n) {
     return new WorldSettings(hz, n, positionIterations, warmStarting, continuousCollision, allowSleep, gravityY,
-        substeps, integration);
+        substeps, integration, drive);
   }
 
   public WorldSettings withPositionIterations(int n) {
     return new WorldSettings(hz, velocityIterations, n, warmStarting, continuousCollision, allowSleep, gravityY,
-        substeps, integration);
+        substeps, integration, drive);
   }
 
   public WorldSettings withWarmStarting(boolean on) {
     return new WorldSettings(hz, velocityIterations, positionIterations, on, continuousCollision, allowSleep,
-        gravityY, substeps, integration);
+        gravityY, substeps, integration, drive);
   }
 
   public WorldSettings withContinuousCollision(boolean on) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, on, allowSleep, gravityY,
-        substeps, integration);
+        substeps, integration, drive);
   }
 
   public WorldSettings withAllowSleep(boolean on) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision, on,
-        gravityY, substeps, integration);
+        gravityY, substeps, integration, drive);
   }
 
   public WorldSettings withGravityY(double g) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision,
-        allowSleep, g, substeps, integration);
+        allowSleep, g, substeps, integration, drive);
   }
 
   public WorldSettings withSubsteps(int n) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision,
-        allowSleep, gravityY, n, integration);
+        allowSleep, gravityY, n, integration, drive);
   }
 
   public WorldSettings withIntegration(Integration i) {
     return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision,
-        allowSleep, gravityY, substeps, i);
+        allowSleep, gravityY, substeps, i, drive);
+  }
+
+  public WorldSettings withDrive(DriveUpdate d) {
+    return new WorldSettings(hz, velocityIterations, positionIterations, warmStarting, continuousCollision,
+        allowSleep, gravityY, substeps, integration, d);
   }
 }

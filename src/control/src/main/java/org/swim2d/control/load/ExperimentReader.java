@@ -34,6 +34,7 @@ import org.swim2d.control.spec.WorldSpec;
 import org.swim2d.physics.FluidModel;
 import org.swim2d.physics.FluidSetting;
 import org.swim2d.control.base.Messages;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
@@ -57,7 +58,7 @@ final class ExperimentReader {
       .collect(java.util.stream.Collectors.toUnmodifiableSet());
   private static final Set<String> SET_POINT = Set.of("pitch", "depth");
   private static final Set<String> WORLD = Set.of("hz", "substeps", "velocityIterations", "positionIterations",
-      "integration");
+      "integration", "drive");
   /** The most constraint-solver iterations per physics step a file may ask for (JBox2D's defaults are 8 and 3). */
   static final int MAX_SOLVER_ITERATIONS = 1000;
   /** The original fitness function's weights (docs/original.md section 6), for an experiment that gives none. */
@@ -236,8 +237,17 @@ final class ExperimentReader {
         throw w.get("integration").error("must be \"explicit\" or \"implicit\", was " + Messages.value(key));
       }
     }
+    DriveUpdate drive = null;
+    if (w.has("drive")) {
+      String key = w.text("drive");
+      try {
+        drive = DriveUpdate.of(key);
+      } catch (IllegalArgumentException e) {
+        throw w.get("drive").error("must be \"held\" or \"substep\", was " + Messages.value(key));
+      }
+    }
     WorldSpec spec = new WorldSpec(hz, substeps, w.integer("velocityIterations", 0, 1, MAX_SOLVER_ITERATIONS),
-        w.integer("positionIterations", -1, 0, MAX_SOLVER_ITERATIONS), integration);
+        w.integer("positionIterations", -1, 0, MAX_SOLVER_ITERATIONS), integration, drive);
     double control = Double.isNaN(hz) ? WorldSettings.defaults().hz() : hz;
     int n = substeps == 0 ? 1 : substeps;
     if (control * n > WorldSettings.MAX_PHYSICS_HZ) {

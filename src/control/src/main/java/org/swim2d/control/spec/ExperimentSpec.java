@@ -7,6 +7,7 @@ import java.util.Map;
 import java.util.Objects;
 import org.swim2d.control.base.SetPoint;
 import org.swim2d.physics.FluidParams;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
@@ -111,6 +112,11 @@ public record ExperimentSpec(
    * implicitly, stable on the light parts whose explicit drag overshoots.
    */
   public static final Integration GOALS_INTEGRATION = Integration.IMPLICIT;
+  /**
+   * Where an experiment of requirements evaluates its drives (docs/physics.md, "Convergence"): held over the control
+   * step, as the original does.
+   */
+  public static final DriveUpdate GOALS_DRIVE = DriveUpdate.HELD;
   /** The most generations of a restart (the command line's --iterations bound). */
   public static final int MAX_ITERATIONS = 10_000_000;
   /** The largest population (the search's own bound). */
@@ -233,7 +239,7 @@ public record ExperimentSpec(
   public WorldSettings world() {
     WorldSettings base = WorldSettings.defaults();
     if (hasGoals()) {
-      base = base.withSubsteps(GOALS_SUBSTEPS).withIntegration(GOALS_INTEGRATION);
+      base = base.withSubsteps(GOALS_SUBSTEPS).withIntegration(GOALS_INTEGRATION).withDrive(GOALS_DRIVE);
     }
     return stepping.over(base);
   }

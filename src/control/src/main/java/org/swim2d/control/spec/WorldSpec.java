@@ -2,12 +2,14 @@ package org.swim2d.control.spec;
 
 import java.util.LinkedHashMap;
 import java.util.Map;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 
 /**
  * An experiment's own stepping, {@code "world": {"hz": .., "substeps": .., "velocityIterations": ..,
- * "positionIterations": .., "integration": "explicit" | "implicit"}}: each key it gives replaces that value of the experiment's default world ({@link
+ * "positionIterations": .., "integration": "explicit" | "implicit", "drive": "held" | "substep"}}: each key it gives
+ * replaces that value of the experiment's default world ({@link
  * ExperimentSpec#world()}), each it leaves out keeps it; a command-line option ({@code --hz}, {@code --substeps}) in
  * turn replaces the experiment's value. NaN or 0 = not given.
  *
@@ -16,11 +18,12 @@ import org.swim2d.physics.WorldSettings;
  * @param velocityIterations the solver's velocity iterations per physics step (0: not given)
  * @param positionIterations the solver's position iterations per physics step (-1: not given)
  * @param integration how a physics step integrates the paper's drag (null: not given)
+ * @param drive where the drives are evaluated, once per control step or at every sub-step (null: not given)
  */
 public record WorldSpec(double hz, int substeps, int velocityIterations, int positionIterations,
-                        Integration integration) {
+                        Integration integration, DriveUpdate drive) {
   /** No key given: the experiment's default world. */
-  public static final WorldSpec NONE = new WorldSpec(Double.NaN, 0, 0, -1, null);
+  public static final WorldSpec NONE = new WorldSpec(Double.NaN, 0, 0, -1, null, null);
 
   /** True if no key is given. */
   public boolean isEmpty() {
@@ -45,6 +48,9 @@ public record WorldSpec(double hz, int substeps, int velocityIterations, int pos
     if (integration != null) {
       w = w.withIntegration(integration);
     }
+    if (drive != null) {
+      w = w.withDrive(drive);
+    }
     return w;
   }
 
@@ -65,6 +71,9 @@ public record WorldSpec(double hz, int substeps, int velocityIterations, int pos
     }
     if (integration != null) {
       m.put("integration", integration.key());
+    }
+    if (drive != null) {
+      m.put("drive", drive.key());
     }
     return m;
   }

@@ -58,7 +58,7 @@ public record LiveSettings(FluidParams fluid, WorldSettings world, Set<Legacy> l
     EpisodeSettings rec = loaded.recorded();
     if (rec != null && !rec.equals(EpisodeSettings.defaults())) {
       return new LiveSettings(rec.fluid(), world.withHz(rec.world().hz()).withSubsteps(rec.world().substeps())
-          .withIntegration(rec.world().integration()),
+          .withIntegration(rec.world().integration()).withDrive(rec.world().drive()),
           rec.legacy(), rec);
     }
     FluidParams f = fluid;
@@ -71,7 +71,8 @@ public record LiveSettings(FluidParams fluid, WorldSettings world, Set<Legacy> l
         ref = ref.withFluid(own.fluid());
       }
       // sub-stepped with the implicit drag for requirements, one explicit step for eq. 9
-      w = w.withSubsteps(own.world().substeps()).withIntegration(own.world().integration());
+      w = w.withSubsteps(own.world().substeps()).withIntegration(own.world().integration())
+          .withDrive(own.world().drive());
       if (!own.world().equals(WorldSettings.defaults())) {
         w = w.withHz(own.world().hz()).withVelocityIterations(own.world().velocityIterations())
             .withPositionIterations(own.world().positionIterations());

@@ -7,6 +7,7 @@ import java.awt.Graphics2D;
 import java.awt.geom.RoundRectangle2D;
 import java.util.ArrayList;
 import java.util.List;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.Integration;
 import org.swim2d.control.Episode;
 import org.swim2d.control.StrokeMetrics;
@@ -237,7 +238,8 @@ final class HudRenderer {
     int n = e.world().substeps(); // the physics rate is the control rate times the sub-steps
     lines.add(new Line(String.format("%.1f fps   %d Hz", ov.fps(), Math.round(1 / e.dt()))
         + (n > 1 ? " x " + n + " substeps" : "")
-        + (e.world().settings().integration() == Integration.IMPLICIT ? ", implicit drag" : ""), Palette.TEXT));
+        + (e.world().settings().integration() == Integration.IMPLICIT ? ", implicit drag" : "")
+        + (n > 1 && e.world().settings().drive() == DriveUpdate.SUBSTEP ? ", substep drive" : ""), Palette.TEXT));
     lines.add(new Line(String.format("bodies %d  contacts %d  joints %d  proxies %d", w.getBodyCount(),
         w.getContactCount(), w.getJointCount(), w.getProxyCount()), Palette.TEXT));
     HudState h = sim.hud();

@@ -439,6 +439,7 @@ final class FollowCommand implements Callable<Integer> {
     m.put("hz", settings.world().hz());
     m.put("substeps", settings.world().substeps());
     m.put("integration", settings.world().integration().key());
+    m.put("drive", settings.world().drive().key());
     m.put("disturbance", d.isNone() ? null : RunOptions.disturbanceMap(d));
     return m;
   }

@@ -63,6 +63,8 @@ import org.swim2d.physics.FluidSetting;
  * @param substeps physics steps per control step (1 in a record written before sub-steps existed)
  * @param integration how the physics step integrated the drag, {@code explicit} or {@code implicit} (explicit in
  *     a record written before it was a setting)
+ * @param drive where the drives were evaluated, {@code held} or {@code substep} (held in a record written before it
+ *     was a setting)
  * @param goals the requirements and objective as measured ({@link GoalResult#NONE}: an experiment of eq.-9 weights)
  * @param body an optimized body's slots and totals, or null for a character without a morphology
  * @param stroke the stroke's power per kg and kinematics ({@link StrokeMetrics#NONE} in a file without them)
@@ -72,7 +74,7 @@ public record EvaluationRecord(String character, String experiment, String param
     double meanSpeed, double finalX,
     double netSpeed, double finalY, double finalAngle, double maxAbsAngleDeviation, double minWindowSpeed2s,
     double maxDepth, double energy, List<String> legacy, FluidParams fluid, double hz, int substeps,
-    String integration, GoalResult goals, Body body, StrokeMetrics stroke) {
+    String integration, String drive, GoalResult goals, Body body, StrokeMetrics stroke) {
   private static final ObjectMapper JSON = new ObjectMapper().disable(SerializationFeature.INDENT_OUTPUT);
 
   /**
@@ -127,7 +129,8 @@ public record EvaluationRecord(String character, String experiment, String param
         simulated > 0 ? r.finalX() / simulated : Double.NaN, r.finalY(), r.finalAngle(), r.maxAbsAngleDeviation(),
         r.minWindowSpeed2s(), r.maxDepth(), r.energy(),
         settings.legacy().stream().sorted().map(Legacy::id).toList(), settings.fluid(), settings.world().hz(),
-        settings.world().substeps(), settings.world().integration().key(), r.goals(),
+        settings.world().substeps(), settings.world().integration().key(),
+        settings.world().drive().key(), r.goals(),
         plan != null && character.morphology().active() ? Body.of(character, plan) : null, r.stroke());
   }
 
@@ -165,6 +168,7 @@ public record EvaluationRecord(String character, String experiment, String param
     m.put("hz", hz);
     m.put("substeps", substeps);
     m.put("integration", integration);
+    m.put("drive", drive);
     if (!goals.isEmpty()) {
       m.putAll(GoalsJson.map(goals, blownUp));
     }
@@ -254,7 +258,7 @@ public record EvaluationRecord(String character, String experiment, String param
         text(n, "blow_up"), text(n, "blow_up_tolerated"), num(n, "mean_speed"), num(n, "final_x"), num(n, "net_speed"), num(n, "final_y"), num(n, "final_angle"),
         num(n, "max_abs_angle_deviation"), num(n, "min_window_speed_2s"), num(n, "max_depth"), num(n, "energy"),
         legacy, fluid, num(n, "hz"), n.path("substeps").asInt(1),
-        n.path("integration").asText("explicit"), goals, body, StrokeJson.read(n));
+        n.path("integration").asText("explicit"), n.path("drive").asText("held"), goals, body, StrokeJson.read(n));
   }
 
   private static double finiteOrNaN(double v) {

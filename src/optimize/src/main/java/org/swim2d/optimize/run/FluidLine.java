@@ -6,6 +6,7 @@ import java.util.regex.Pattern;
 import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.base.Legacy;
 import org.swim2d.optimize.io.Numbers;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.FluidModel;
 import org.swim2d.physics.FluidParams;
 import org.swim2d.physics.FluidSetting;
@@ -19,14 +20,15 @@ import org.swim2d.physics.WorldSettings;
 public final class FluidLine {
   private static final Pattern FLUID = Pattern.compile(
       "density ([^,]+), drag ([^,]+), p ([^,]+), C_b ([^,]+), flow ([^,]+), lift ([^,]+), ([^ ]+) Hz"
-          + "(?: x (\\d+) substeps)?(?:, (implicit) drag)?(?:, (\\w+): (.*))?");
+          + "(?: x (\\d+) substeps)?(?:, (implicit) drag)?(?:, (substep) drive)?(?:, (\\w+): (.*))?");
 
   private FluidLine() {}
 
   /**
    * params.csv's {@code # fluid:} line: {@code density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz}, with
    * {@code x 8 substeps} after the rate when the world takes more than one physics step per control step and
-   * {@code , implicit drag} when it integrates the drag implicitly.
+   * {@code , implicit drag} when it integrates the drag implicitly, {@code , substep drive} when it evaluates the
+   * drives at every physics step (a line without it: held over the control step, as every file written before).
    */
   public static String describe(EpisodeSettings s) {
     FluidParams f = s.fluid();
@@ -36,6 +38,7 @@ public final class FluidLine {
         + Numbers.format(s.world().hz()) + " Hz"
         + (s.world().substeps() == 1 ? "" : " x " + s.world().substeps() + " substeps")
         + (s.world().integration() == Integration.EXPLICIT ? "" : ", " + s.world().integration().key() + " drag")
+        + (s.world().drive() == DriveUpdate.HELD ? "" : ", " + s.world().drive().key() + " drive")
         + (f.model() == FluidModel.PAPER ? "" : modelDescription(f));
   }
 
@@ -77,9 +80,12 @@ public final class FluidLine {
         world = world.withIntegration(Integration.of(m.group(9)));
       }
       if (m.group(10) != null) {
+        world = world.withDrive(DriveUpdate.of(m.group(10)));
+      }
+      if (m.group(11) != null) {
         try {
-          fluid = fluid.withModel(FluidModel.parse(m.group(10)));
-          for (String pair : m.group(11).split(", ")) {
+          fluid = fluid.withModel(FluidModel.parse(m.group(11)));
+          for (String pair : m.group(12).split(", ")) {
             String[] kv = pair.strip().split(" ");
             FluidSetting row = FluidSetting.ofKey(kv[0]);
             if (row == null || kv.length != 2) {

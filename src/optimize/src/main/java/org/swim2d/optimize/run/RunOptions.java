@@ -13,6 +13,7 @@ import org.swim2d.control.spec.PathSpec;
 import org.swim2d.control.spec.RandomPaths;
 import org.swim2d.control.spec.RequirementSpec;
 import org.swim2d.control.spec.Waypoint;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.FluidParams;
 import org.swim2d.physics.FluidSetting;
 import org.swim2d.physics.Integration;
@@ -20,7 +21,7 @@ import org.swim2d.physics.WorldSettings;
 
 /**
  * run.json's {@code subject.options}: the episode settings a run used (fluid, step rate, sub-steps, integration,
- * legacy switches) and the experiment's own settings, written as maps in a fixed order (the same run gives the
+ * drive, legacy switches) and the experiment's own settings, written as maps in a fixed order (the same run gives the
  * same bytes) and read back for a resume and a replay; the path, disturbance and fluid maps are those
  * {@code follow --json} and {@code evaluate --json} print too.
  */
@@ -34,6 +35,7 @@ public final class RunOptions {
     m.put("hz", episode.world().hz());
     m.put("substeps", episode.world().substeps());
     m.put("integration", episode.world().integration().key());
+    m.put("drive", episode.world().drive().key());
     m.put("legacy", episode.legacy().stream().sorted().map(Legacy::id).toList());
     Map<String, Object> x = new LinkedHashMap<>();
     x.put("seconds", e.seconds());
@@ -171,6 +173,10 @@ public final class RunOptions {
     // ... and, before the integration was a setting, the original's explicit drag.
     if (options.get("integration") instanceof String i) {
       world = world.withIntegration(Integration.of(i));
+    }
+    // ... and, before the drive's update was a setting, the drives held over the control step.
+    if (options.get("drive") instanceof String d) {
+      world = world.withDrive(DriveUpdate.of(d));
     }
     @SuppressWarnings("unchecked")
     List<String> legacy = (List<String>) options.get("legacy");

@@ -80,6 +80,7 @@ record StepCheck(Evaluator nominal, Evaluator finer) implements Problem {
     m.put("hz", w.hz());
     m.put("substeps", w.substeps());
     m.put("integration", w.integration().key());
+    m.put("drive", w.drive().key());
     m.put("physicsHz", w.physicsHz());
     m.put("holds", r.success());
     Map<String, Object> req = new LinkedHashMap<>();

@@ -12,6 +12,7 @@ import org.swim2d.control.base.Legacy;
 import org.swim2d.control.base.Messages;
 import org.swim2d.optimize.io.Numbers;
 import org.swim2d.control.spec.ExperimentSpec;
+import org.swim2d.physics.DriveUpdate;
 import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 import org.swim2d.physics.FluidModel;
@@ -120,6 +121,14 @@ public enum Setting {
       .word(Setting::integration, Integration::of, Integration.class)
       .apply((d, v) -> d.world = d.world.withIntegration((Integration) v))
       .read(e -> e.episode().world().integration().key())),
+  DRIVE(row("drive", "--drive", Kind.WORD, Group.EPISODE).label("held|substep")
+      .example("substep").help("Where the drives (reference angles, servo speeds, PD torques, balance terms) are "
+          + "evaluated: held over the control step (the original's) or at every physics sub-step; docs/physics.md")
+      .byDefault("the experiment's: held for eq.-9 weights, " + ExperimentSpec.GOALS_DRIVE.key()
+          + " for requirements")
+      .word(Setting::drive, DriveUpdate::of, DriveUpdate.class)
+      .apply((d, v) -> d.world = d.world.withDrive((DriveUpdate) v))
+      .read(e -> e.episode().world().drive().key())),
   LEGACY(row("legacy", "--legacy", Kind.WORD, Group.EPISODE).label("SWITCHES").example("pd-sign")
       .help("Comma-separated legacy switches that put back defects of the original program, or 'all' ('list' "
           + "shows them)").byDefault("none")
@@ -431,6 +440,14 @@ public enum Setting {
       return Integration.of(v.isTextual() ? v.asText() : "").key();
     } catch (IllegalArgumentException e) {
       throw new InputException("expected one of [\"explicit\", \"implicit\"], was " + Messages.value(v.toString()));
+    }
+  }
+
+  private static String drive(JsonNode v) {
+    try {
+      return DriveUpdate.of(v.isTextual() ? v.asText() : "").key();
+    } catch (IllegalArgumentException e) {
+      throw new InputException("expected one of [\"held\", \"substep\"], was " + Messages.value(v.toString()));
     }
   }
 
