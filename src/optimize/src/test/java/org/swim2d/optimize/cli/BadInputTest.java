@@ -60,7 +60,8 @@ class BadInputTest {
     String paddle = Cli.root().resolve("characters/paddle.json").toString();
     for (String[] w : new String[][] {{"noSubsteps", "{\"substeps\": 0}"}, {"halfSubstep", "{\"substeps\": 0.5}"},
         {"manySubsteps", "{\"substeps\": 1000}"}, {"fastWorld", "{\"hz\": 5000, \"substeps\": 4}"},
-        {"negativeHz", "{\"hz\": -60}"}, {"semiImplicit", "{\"integration\": \"semi\"}"}}) {
+        {"negativeHz", "{\"hz\": -60}"}, {"semiImplicit", "{\"integration\": \"semi\"}"},
+        {"fastDrive", "{\"drive\": \"fast\"}"}}) {
       Files.writeString(inputs.resolve(w[0] + ".json"), """
           {"id": "%s", "base": "%s", "experiments": [{"name": "default", "seconds": 1, "world": %s}]}"""
           .formatted(w[0], paddle, w[1]));
@@ -128,6 +129,8 @@ class BadInputTest {
         Arguments.of("evaluate tadpole " + good + " --model honey --trace {out}/t.csv", "unknown fluid model 'honey'"),
         Arguments.of("evaluate tadpole " + good + " --integration semi --trace {out}/t.csv",
             "integration must be explicit or implicit, but was \"semi\""),
+        Arguments.of("evaluate tadpole " + good + " --drive fast --trace {out}/t.csv",
+            "drive must be held or substep, but was \"fast\""),
         Arguments.of("evaluate tadpole " + good + " --viscosity -1e-6 --trace {out}/t.csv",
             "--viscosity must be in [0, 1], was -1.0E-6"),
         Arguments.of("evaluate tadpole " + good + " --added-mass 11 --trace {out}/t.csv",
@@ -163,6 +166,8 @@ class BadInputTest {
         Arguments.of("{in}/negativeHz.json --out {out}/r", "negativeHz.json: experiments[0].world.hz: must be > 0, was -60"),
         Arguments.of("{in}/semiImplicit.json --out {out}/r",
             "semiImplicit.json: experiments[0].world.integration: must be \"explicit\" or \"implicit\", was semi"),
+        Arguments.of("{in}/fastDrive.json --out {out}/r",
+            "fastDrive.json: experiments[0].world.drive: must be \"held\" or \"substep\", was fast"),
         Arguments.of("evaluate tadpole " + good + " --seconds 1e9 --trace {out}/t.csv", "--seconds must be in (0, 86400]"),
         Arguments.of("evaluate tadpole " + good + " --legacy pd-sign,bogus --trace {out}/t.csv",
             "unknown legacy switch 'bogus' (valid: all, pd-sign, reaction-torque,"),

@@ -91,4 +91,48 @@ class SubstepsCommandTest {
         org.swim2d.optimize.run.FluidLine.parse(fluidLine, null).orElseThrow().world().integration(),
         "params.csv reads back as it was written");
   }
+
+  @Test
+  void theDrivesUpdateIsAWorldSettingAskedForAndRecordedAsTheIntegrationIs() throws IOException {
+    String params = Cli.root().resolve("params/paddle.csv").toString();
+    JsonNode paper = evaluate("evaluate", "paddle", params, "--json");
+    assertEquals("held", paper.get("drive").asText(), "the paper's experiment: the original's held torques");
+    JsonNode one = evaluate("evaluate", "paddle", params, "--drive", "substep", "--json");
+    assertEquals("substep", one.get("drive").asText());
+    assertEquals(paper.get("final_x").asDouble(), one.get("final_x").asDouble(), 0,
+        "one physics step per control step: the same arithmetic, the same bits");
+    JsonNode held = evaluate("evaluate", "paddle", params, "--substeps", "4", "--json");
+    JsonNode sub = evaluate("evaluate", "paddle", params, "--substeps", "4", "--drive", "substep", "--json");
+    assertNotEquals(held.get("final_x").asDouble(), sub.get("final_x").asDouble(),
+        "the motor's torque follows its clock through the control step");
+
+    Path file = dir.resolve("paddleSubstep.json");
+    Files.writeString(file, """
+        {"id": "paddleSubstep", "base": "%s", "experiments": [{"name": "default", "seconds": 10,
+          "goalSpeed": 0.2, "weights": {"speed": 10, "energy": 1, "orientation": 1},
+          "world": {"substeps": 4, "drive": "substep"}}]}""".formatted(Cli.root().resolve("characters/paddle.json")));
+    JsonNode own = evaluate("evaluate", file.toString(), params, "--json");
+    assertEquals(sub.get("final_x").asDouble(), own.get("final_x").asDouble(), 0, "the same world, the same bits");
+    JsonNode over = evaluate("evaluate", file.toString(), params, "--drive", "held", "--json");
+    assertEquals(held.get("final_x").asDouble(), over.get("final_x").asDouble(), 0, "the option over the file's");
+
+    Path run = dir.resolve("run");
+    Cli.Run r = Cli.run(file.toString(), "--iterations", "1", "--quiet", "--out", run.toString());
+    assertEquals(0, r.status(), r.toString());
+    JsonNode options = JSON.readTree(run.resolve("run.json").toFile()).get("subject").get("options");
+    assertEquals("substep", options.get("drive").asText());
+    assertEquals(org.swim2d.physics.DriveUpdate.SUBSTEP, org.swim2d.optimize.run.RunOptions.episode(
+        JSON.convertValue(options, java.util.Map.class)).world().drive(), "run.json reads back as it was written");
+    String fluidLine = Files.readAllLines(run.resolve("params.csv")).stream().filter(l -> l.startsWith("# fluid: "))
+        .findFirst().orElseThrow().substring("# fluid: ".length());
+    assertEquals(true, fluidLine.endsWith("60 Hz x 4 substeps, substep drive"), fluidLine);
+    assertEquals(org.swim2d.physics.DriveUpdate.SUBSTEP,
+        org.swim2d.optimize.run.FluidLine.parse(fluidLine, null).orElseThrow().world().drive(),
+        "params.csv reads back as it was written");
+    String before = "density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz x 16 substeps, implicit drag";
+    org.swim2d.physics.WorldSettings old = org.swim2d.optimize.run.FluidLine.parse(before, null).orElseThrow().world();
+    assertEquals(org.swim2d.physics.DriveUpdate.HELD, old.drive(), "a file written before the setting: held");
+    assertEquals(16, old.substeps());
+    assertEquals(org.swim2d.physics.Integration.IMPLICIT, old.integration());
+  }
 }

@@ -149,6 +149,8 @@ class SweepSpecTest {
         "s.json: $.grid.substeps[1]: must be in [1, 100], was -1");
     bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"integration\": \"semi\"}}",
         "s.json: $.grid.integration: expected one of [\"explicit\", \"implicit\"], was \"semi\"");
+    bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"drive\": \"fast\"}}",
+        "s.json: $.grid.drive: expected one of [\"held\", \"substep\"], was \"fast\"");
     bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"substeps\": 1.5}}",
         "s.json: $.grid.substeps: expected an integer, was 1.5");
     bad("{\"name\": \"t\", \"grid\": {\"subject\": \"paddle\", \"substeps\": \"NaN\"}}",
