@@ -71,6 +71,7 @@ public final class FluidController {
   private double[] startCos = new double[8]; // each body's orientation at apply(), the step's start
   private double[] startSin = new double[8];
   private final JointProjection joints = new JointProjection();
+  private final Limbs limbs = new Limbs();
   private boolean addedMassPending;
   // lendAddedMass: per body the mass and rotational inertia lent for the step, and the body's own, given back after.
   private double[] lentMass = new double[8];
@@ -243,6 +244,9 @@ public final class FluidController {
     double sinStall = hydrodynamic ? StrictMath.sin(fluid.stallAngle()) : 0;
     double cosStall = hydrodynamic ? StrictMath.cos(fluid.stallAngle()) : 1;
     int slot = 0; // each registered fixture's place in this walk, for the ellipses kept from step to step
+    if (hydrodynamic) {
+      findLimbs();
+    }
     for (int b = 0; b < bodyCount; b++) {
       Body body = bodies[b];
       if (hydrodynamic || implicit) {
@@ -274,6 +278,26 @@ public final class FluidController {
       }
     }
     addedMassPending = hydrodynamic;
+  }
+
+  /** The hydrodynamic model's limbs ({@link Limbs}): every registered fixture's ellipse, then the joints. */
+  private void findLimbs() {
+    limbs.clear(bodyCount);
+    int slot = 0; // as apply() walks them
+    for (int b = 0; b < bodyCount; b++) {
+      Body body = bodies[b];
+      boolean live = body.getType() == BodyType.DYNAMIC && body.isActive();
+      for (Fixture f = body.getFixtureList(); f != null; f = f.getNext()) {
+        if (live && hydro.ellipse(f.getShape(), slot)) {
+          limbs.offer(b, hydro.centreX(), hydro.centreY(), hydro.axisX(), hydro.axisY(), hydro.semiMajor(),
+              hydro.semiMinor());
+        }
+        if (live) {
+          slot++;
+        }
+      }
+    }
+    limbs.limbs(bodies);
   }
 
   /**
@@ -533,8 +557,17 @@ public final class FluidController {
     if (fluid.model() == FluidModel.HYDRODYNAMIC) {
       if (hydro.ellipse(shape, slot)) {
         double wet = Math.min(1, area / hydro.fullArea());
+        boolean limb = limbs.inLimb(index);
+        // A piece of a limb: the boundary layer grows along the whole limb, whose chord the lift sees.
+        double reference = limb ? limbs.limbLength(index) : 2 * hydro.semiMajor();
         for (int i = 0; i + 1 < m; i++) {
-          hydroEdge(body, index, i, fluid, 2 * hydro.semiMajor());
+          hydroEdge(body, index, i, fluid, reference);
+        }
+        if (limb) {
+          hydro.limbChord(limbs.chordX(index), limbs.chordY(index), limbs.chord(index),
+              limbs.plate(index));
+        } else {
+          hydro.ownChord();
         }
         hydro.fixtureForces(body, fluid, wet, cx, cy, addedMass, 6 * index, recording, lift, sinStall, cosStall,
             damping, 9 * index);
@@ -589,7 +622,7 @@ public final class FluidController {
     double ex = bx - ax;
     double ey = by - ay;
     double length = Math.sqrt(ex * ex + ey * ey);
-    if (length == 0) {
+    if (length == 0 || limbs.jointFace(index, ax, ay, bx, by)) {
       return;
     }
     double nx = ey / length;

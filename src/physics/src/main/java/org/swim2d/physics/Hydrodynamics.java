@@ -36,6 +36,30 @@ final class Hydrodynamics {
   private double semiMajor;
   private double semiMinor;
   private double fullArea;
+  // The next fixtureForces' chord for the lift, if the fixture is a piece of a limb (world unit axis, half length,
+  // plate weight); otherwise the ellipse's own.
+  private boolean limbChord;
+  private double chordUx;
+  private double chordUy;
+  private double halfChord;
+  private double plateWeight;
+
+  /**
+   * The next {@link #fixtureForces}' lift sees the fixture as a piece of a limb: chord along unit (ux, uy) (world)
+   * of length {@code chord}, plate weight {@code plate} (1 - half-width / half the limb's length).
+   */
+  void limbChord(double ux, double uy, double chord, double plate) {
+    limbChord = true;
+    chordUx = ux;
+    chordUy = uy;
+    halfChord = chord / 2;
+    plateWeight = plate;
+  }
+
+  /** The next {@link #fixtureForces}' lift uses the fixture's own ellipse. */
+  void ownChord() {
+    limbChord = false;
+  }
 
   /**
    * Skin-friction coefficient of one side of a flat plate at Reynolds number {@code re}: Blasius (1908)
@@ -191,6 +215,23 @@ final class Hydrodynamics {
 
   double semiMinor() {
     return semiMinor;
+  }
+
+  /** The last {@link #ellipse}'s centre and unit major axis, body frame. */
+  double centreX() {
+    return localCx;
+  }
+
+  double centreY() {
+    return localCy;
+  }
+
+  double axisX() {
+    return localUx;
+  }
+
+  double axisY() {
+    return localUy;
   }
 
   /**
@@ -352,9 +393,15 @@ final class Hydrodynamics {
     // then k sin(stall) cos(alpha) / cos(stall), falling to 0 broadside; weighted by 1 - b/a (a plate 1, a circle
     // 0); at the quarter chord from the leading edge; perpendicular to the relative velocity.
     double plate = a > 0 ? Math.max(0, 1 - b / a) : 0;
+    double lux = ux;
+    double luy = uy;
+    if (limbChord) { // a piece of a limb: its chord runs along the limb, its plate weight is the limb's
+      plate = plateWeight;
+      lux = chordUx;
+      luy = chordUy;
+      a = halfChord;
+    }
     if (plate > 0 && fluid.liftSlope() > 0) {
-      double lux = ux;
-      double luy = uy;
       if (vx * lux + vy * luy < 0) { // the chord points where the part moves
         lux = -lux;
         luy = -luy;

@@ -79,6 +79,12 @@ final class Anguilliform {
 
   /** One control step: the servos' speeds from the prescribed wave, then the world's physics steps. */
   void step() {
+    steer();
+    world.step();
+  }
+
+  /** The servos' speeds from the prescribed wave at the world's time. */
+  void steer() {
     double t = world.time();
     double h = 1e-4;
     for (int j = 0; j < n - 1; j++) {
@@ -86,7 +92,6 @@ final class Anguilliform {
       double rate = (jointAngle(j, t + h) - jointAngle(j, t - h)) / (2 * h);
       joints[j].setMotorSpeed((float) (rate + (ref - joints[j].getJointAngle()) / TAU));
     }
-    world.step();
   }
 
   /** The centre of mass: x, y. */
