@@ -43,11 +43,11 @@ courses() { # creature experiment file limits [options...]
 }
 
 table() { # extra options for every row
-  echo "| creature | stroke | time limits (legs) | courses with every waypoint in time | waypoints in time (reached at all) | finish / last limit, median (largest) | work per course, J |"
-  echo "|---|---|---|---|---|---|---|"
+  echo "| creature | stroke | time limits (legs) | courses with every waypoint in time | waypoints in time (reached at all) | finish / last limit, median (largest) | work per course, J | mean power, W/kg: median (largest) |"
+  echo "|---|---|---|---|---|---|---|---|"
   for s in "${STROKES[@]}"; do
     IFS='|' read -r c e f l j <<<"$s"
-    [ -f "$f" ] || { echo "| $c | $f | missing | | | | |"; continue; }
+    [ -f "$f" ] || { echo "| $c | $f | missing | | | | | |"; continue; }
     case "$1" in
       still) courses "$c" "$e" "$f" "$l" ;;
       push) courses "$c" "$e" "$f" "$l" --push "4,0,$j" ;;

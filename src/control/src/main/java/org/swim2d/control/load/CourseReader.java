@@ -48,12 +48,18 @@ final class CourseReader {
   static final long STEER_EVALUATIONS = 2000;
   /** Its courses, each an episode of every evaluation. */
   static final int STEER_COURSES = 4;
+  /**
+   * The default experiment's requirements a steering experiment keeps: its bounds on joint power per kg, so that
+   * a course is not won by a sprint no muscle could drive (docs/authoring.md, "Plausible power").
+   */
+  static final Set<String> POWER = Set.of("power", "peakPower");
 
   /**
    * The steering experiment of a steerable creature that names none {@code steer} (docs/steering.md, "Every gait
    * creature steers"): every waypoint of {@link RandomPaths#defaults} (seed 1, 4 courses) by limits of 1.5 times
    * the legs at the speed the default experiment {@code d} asks ({@code speed}'s atLeast, else its goalSpeed when
-   * it weighs speed, else 0.3 m/s), in {@code d}'s fluid, the earliest mean finish winning; the steering gains the
+   * it weighs speed, else 0.3 m/s), in {@code d}'s fluid and under its {@link #POWER} bounds, the earliest mean
+   * finish winning; the steering gains the
    * character's steering section's (fixed or slots; {@code own} true), else fixed at {@link #STEER_GAINS}. The
    * search starts from {@code start} (the creature's curated stroke, {@code ../params/<id>.csv} beside its file,
    * when there is one: a straight stroke gets the search going where the default gait from x = 0 barely swims),
@@ -67,12 +73,14 @@ final class CourseReader {
     CourseLimits limits = new CourseLimits(speed, CourseLimits.DEFAULT_SLACK);
     List<PathSpec> paths = random.draw().stream().map(limits::apply).toList();
     double seconds = paths.stream().mapToDouble(PathSpec::lastLimit).max().orElseThrow();
+    List<RequirementSpec> power = d.requirements().stream().filter(r -> POWER.contains(r.quantity())).toList();
     return new ExperimentSpec(STEER, "made from the defaults: every waypoint of " + random.count() + " courses "
         + "drawn at random (seed " + random.seed() + ") within 1.5 x the legs at " + speed + " m/s, in the "
-        + "default experiment's fluid; the earliest mean finish wins" + (start == null ? ""
-        : "; from " + start.getFileName()), seconds, d.goalSpeed(),
-        d.goalDisplacement(), ExperimentReader.NO_WEIGHTS, d.orientationThreshold(), ExperimentSpec.GOALS_ITERATIONS,
-        0, d.printEvery(), 0, ExperimentSpec.GOALS_SIGMA, 0, 0, 0, List.of(), List.of(), ObjectiveSpec.FINISH,
+        + "default experiment's fluid" + (power.isEmpty() ? "" : " and power bounds")
+        + "; the earliest mean finish wins" + (start == null ? "" : "; from " + start.getFileName()), seconds,
+        d.goalSpeed(), d.goalDisplacement(), ExperimentReader.NO_WEIGHTS, d.orientationThreshold(),
+        ExperimentSpec.GOALS_ITERATIONS, 0, d.printEvery(), 0, ExperimentSpec.GOALS_SIGMA, 0, 0, 0, List.of(), power,
+        ObjectiveSpec.FINISH,
         d.fluid(), SetPoint.SURFACE, paths, STEER_EVALUATIONS, start, 0, WorldSpec.NONE, random, limits, own ? null : STEER_GAINS,
         null);
   }

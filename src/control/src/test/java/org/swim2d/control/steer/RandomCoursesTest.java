@@ -156,8 +156,16 @@ class RandomCoursesTest {
     assertEquals(2, steer.fluidOver(org.swim2d.physics.FluidParams.water()).dragExponent(), 0, "its fluid");
     assertEquals(new SteeringGains(1, 2), steer.gains(), "no steering slots: the gains are fixed");
     assertNull(steer.start(), "no params/chain.csv beside the file");
-    assertEquals(List.of(), steer.requirements());
+    assertEquals(List.of(), steer.requirements(), "no power bounds to keep, no speed or work bound taken");
     assertEquals("finish", steer.objective().quantity());
+    // The default's power bounds are kept (no sprint no muscle could drive), its other requirements are not.
+    ExperimentSpec bounded = chain("{\"name\": \"default\", \"seconds\": 12, \"requirements\": {\"speed\": "
+        + "{\"atLeast\": 0.5}, \"work\": {\"atMost\": 30}, \"power\": {\"atMost\": 20}, \"peakPower\": "
+        + "{\"atMost\": 100}}, \"objective\": {\"minimize\": \"work\"}}").experiment("steer");
+    assertEquals(List.of("power", "peakPower"),
+        bounded.requirements().stream().map(org.swim2d.control.spec.RequirementSpec::quantity).toList());
+    assertEquals(20, bounded.requirements().get(0).atMost(), 0);
+    assertEquals(100, bounded.requirements().get(1).atMost(), 0);
     // With a steering section the character's gains steer.
     Path f = dir.resolve("chain.json");
     Files.writeString(f, Files.readString(f).replace("\"root\"", "\"steering\": {}, \"root\""));

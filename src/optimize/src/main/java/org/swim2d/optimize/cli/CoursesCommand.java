@@ -14,6 +14,7 @@ import org.swim2d.control.spec.Disturbance;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.control.spec.PathSpec;
 import org.swim2d.control.spec.RandomPaths;
+import org.swim2d.control.spec.RequirementSpec;
 import org.swim2d.control.spec.SteeringGains;
 import org.swim2d.optimize.cost.Evaluator;
 import org.swim2d.optimize.course.CourseResult;
@@ -45,8 +46,9 @@ import picocli.CommandLine.Spec;
       "",
       "Replays a parameter file with the path follower along courses drawn at random from a seed (the "
           + "experiment's random bounds, else the defaults: docs/authoring.md, \"Random courses\") and prints per "
-          + "course the waypoints reached, the finish against the last time limit and the work, then how many "
-          + "courses were swum with every waypoint in time.",
+          + "course the waypoints reached, the finish against the last time limit, the work and the mean joint "
+          + "power per kg, then how many courses were swum with every waypoint in time (and how many of them "
+          + "within the experiment's power bounds, when it has some).",
       "",
       "Each course ends at its last waypoint or its last time limit; the gains are follow's (the parameter "
           + "file's, the experiment's, the character's)."
@@ -111,6 +113,16 @@ final class CoursesCommand implements Callable<Integer> {
   record Row(PathSpec path, CourseResult result) {
     boolean allInTime() {
       return result.allInTime();
+    }
+
+    /** Mean positive joint power per kg over the course, W/kg. */
+    double power() {
+      return result.episode().stroke().meanPower();
+    }
+
+    /** Largest positive joint power per kg over 0.5 s, W/kg. */
+    double peakPower() {
+      return result.episode().stroke().peakPower();
     }
 
     double lastLimit() {
@@ -217,6 +229,40 @@ final class CoursesCommand implements Callable<Integer> {
     return rows.stream().filter(Row::allInTime).count();
   }
 
+  /**
+   * The experiment's bounds on joint power per kg ({@code power} and {@code peakPower} at most), W/kg; infinite
+   * where it states none. A course swum above them is swum by a sprint no muscle could drive (docs/authoring.md,
+   * "Plausible power").
+   */
+  record PowerBounds(double mean, double peak) {
+    static PowerBounds of(ExperimentSpec experiment) {
+      double mean = Double.POSITIVE_INFINITY;
+      double peak = Double.POSITIVE_INFINITY;
+      for (RequirementSpec r : experiment.requirements()) {
+        if (r.hasAtMost() && r.quantity().equals("power")) {
+          mean = Math.min(mean, r.atMost());
+        } else if (r.hasAtMost() && r.quantity().equals("peakPower")) {
+          peak = Math.min(peak, r.atMost());
+        }
+      }
+      return new PowerBounds(mean, peak);
+    }
+
+    boolean any() {
+      return mean < Double.POSITIVE_INFINITY || peak < Double.POSITIVE_INFINITY;
+    }
+
+    boolean hold(Row r) {
+      return r.power() <= mean && r.peakPower() <= peak;
+    }
+
+    String describe() {
+      return (mean < Double.POSITIVE_INFINITY ? "power <= " + Numbers.brief(mean) : "")
+          + (mean < Double.POSITIVE_INFINITY && peak < Double.POSITIVE_INFINITY ? ", " : "")
+          + (peak < Double.POSITIVE_INFINITY ? "peakPower <= " + Numbers.brief(peak) : "") + " W/kg";
+    }
+  }
+
   /** The totals as docs/steering.md's row: creature, courses done, waypoints, finish / limit, work. */
   static String markdownRow(String id, String file, CourseLimits limits, List<Row> rows) {
     int waypoints = rows.stream().mapToInt(r -> r.path().size()).sum();
@@ -225,10 +271,12 @@ final class CoursesCommand implements Callable<Integer> {
     List<Double> ratios = rows.stream().filter(Row::allInTime)
         .map(r -> r.result().finishedAt() / r.lastLimit()).sorted().toList();
     double work = rows.stream().mapToDouble(r -> r.result().work()).average().orElse(Double.NaN);
+    List<Double> power = rows.stream().map(Row::power).sorted().toList();
     return "| " + id + " | " + file + " | " + Numbers.brief(limits.slack()) + " x at " + Numbers.brief(limits.speed())
         + " m/s | " + done(rows) + " of " + rows.size() + " | " + inTime + " of " + waypoints
         + " (" + reached + " at all) | " + (ratios.isEmpty() ? "-" : Numbers.brief(median(ratios)) + " ("
-        + Numbers.brief(ratios.get(ratios.size() - 1)) + ")") + " | " + Numbers.brief(work) + " |";
+        + Numbers.brief(ratios.get(ratios.size() - 1)) + ")") + " | " + Numbers.brief(work) + " | "
+        + Numbers.brief(median(power)) + " (" + Numbers.brief(power.get(power.size() - 1)) + ") |";
   }
 
   private static double median(List<Double> sorted) {
@@ -244,7 +292,8 @@ final class CoursesCommand implements Callable<Integer> {
         Numbers.brief(gains.lookahead()), Numbers.brief(gains.lead()), Numbers.brief(mass));
     out.printf("  legacy %s, %s%n", org.swim2d.control.base.Legacy.format(replay.settings().legacy()),
         FluidLine.describe(replay.settings()));
-    out.printf("  %-14s %9s %10s %8s %8s  %s%n", "course", "reached", "finish", "limit", "work", "waypoints (x, depth)");
+    out.printf("  %-14s %9s %10s %8s %8s %11s  %s%n", "course", "reached", "finish", "limit", "work", "power W/kg",
+        "waypoints (x, depth)");
     for (Row r : rows) {
       CourseResult c = r.result();
       StringBuilder ws = new StringBuilder();
@@ -253,11 +302,14 @@ final class CoursesCommand implements Callable<Integer> {
             .append(Numbers.brief(r.path().get(k).depth())).append(')');
       }
       long inTime = c.waypoints().stream().filter(w -> w.inTime()).count();
-      out.printf("  %-14s %9s %10s %8s %8s  %s%n", r.path().name(), inTime + " of " + r.path().size(),
+      out.printf("  %-14s %9s %10s %8s %8s %11s  %s%n", r.path().name(), inTime + " of " + r.path().size(),
           r.allInTime() ? Numbers.brief(c.finishedAt()) + " s" : "-", Numbers.brief(r.lastLimit()) + " s",
-          Numbers.brief(c.work()) + " J", ws);
+          Numbers.brief(c.work()) + " J", Numbers.brief(r.power()), ws);
     }
-    out.printf("  %d of %d courses with every waypoint in time%n", done(rows), rows.size());
+    PowerBounds bounds = PowerBounds.of(replay.experiment());
+    out.printf("  %d of %d courses with every waypoint in time%s%n", done(rows), rows.size(), !bounds.any() ? ""
+        : ", " + rows.stream().filter(r -> r.allInTime() && bounds.hold(r)).count() + " of them within the "
+            + "experiment's power bounds (" + bounds.describe() + "; mean and 0.5-s peak per kg)");
   }
 
   private static String bounds(RandomPaths r) {
@@ -281,6 +333,13 @@ final class CoursesCommand implements Callable<Integer> {
     m.put("lead", gains.lead());
     m.put("disturbance", d.isNone() ? null : RunOptions.disturbanceMap(d));
     m.put("done", done(rows));
+    PowerBounds bounds = PowerBounds.of(replay.experiment());
+    Map<String, Object> b = new LinkedHashMap<>();
+    b.put("power", bounds.mean() < Double.POSITIVE_INFINITY ? bounds.mean() : null);
+    b.put("peakPower", bounds.peak() < Double.POSITIVE_INFINITY ? bounds.peak() : null);
+    m.put("power_bounds", bounds.any() ? b : null);
+    m.put("done_within_power_bounds", !bounds.any() ? null
+        : rows.stream().filter(r -> r.allInTime() && bounds.hold(r)).count());
     List<Map<String, Object>> cs = new ArrayList<>();
     for (Row r : rows) {
       Map<String, Object> c = new LinkedHashMap<>();
@@ -292,6 +351,9 @@ final class CoursesCommand implements Callable<Integer> {
       c.put("finished_at", Double.isNaN(r.result().finishedAt()) ? null : r.result().finishedAt());
       c.put("limit", r.lastLimit());
       c.put("work", r.result().work());
+      c.put("power", r.power());
+      c.put("peak_power", r.peakPower());
+      c.put("within_power_bounds", bounds.any() ? bounds.hold(r) : null);
       c.put("blown_up", r.result().episode().blownUp());
       cs.add(c);
     }

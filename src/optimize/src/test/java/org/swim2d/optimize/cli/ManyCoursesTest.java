@@ -107,14 +107,57 @@ class ManyCoursesTest {
     for (JsonNode c : j.get("courses")) {
       assertTrue(c.get("reached").asInt() <= c.get("waypoints").size());
       assertTrue(c.get("work").asDouble() > 0);
+      assertTrue(c.get("power").asDouble() > 0 && c.get("peak_power").asDouble() >= c.get("power").asDouble(),
+          c.toString());
+      assertTrue(c.get("within_power_bounds").isNull(), "the experiment has no power bounds");
       done += c.get("all_in_time").asBoolean() ? 1 : 0;
     }
     assertEquals(done, j.get("done").asLong());
+    assertTrue(j.get("power_bounds").isNull() && j.get("done_within_power_bounds").isNull());
     assertEquals(r.out(), Cli.run(args).out(), "the same courses, the same bits");
     Cli.Run md = Cli.run("courses", f.toString(), resource("minnow_course.csv"), "--seed", "11", "--count", "4",
         "--speed", "0.5", "--markdown");
     assertTrue(md.out().startsWith("| many | minnow_course.csv | 1.5 x at 0.5 m/s | " + done + " of 4 | "),
         md.out());
+  }
+
+  @Test
+  void coursesSaysWhichCoursesKeptTheExperimentsPowerBounds() throws IOException {
+    // Four courses under a bound no course breaks, then under one that the minnow's stroke keeps on some courses
+    // only: between the lowest and the highest mean power it swims them at (both experiments of requirements, so
+    // both in the same default world).
+    String[] args = {"courses", minnow("{\"name\": \"default\", \"seconds\": 5, \"requirements\": {\"power\": "
+        + "{\"atMost\": 1e6}}}").toString(), resource("minnow_course.csv"), "--seed", "11", "--count", "4",
+        "--speed", "0.5", "--json"};
+    JsonNode free = JSON.readTree(Cli.run(args).out());
+    assertEquals(free.get("done").asLong(), free.get("done_within_power_bounds").asLong(), free.toString());
+    List<Double> power = new java.util.ArrayList<>();
+    free.get("courses").forEach(c -> power.add(c.get("power").asDouble()));
+    double bound = (java.util.Collections.min(power) + java.util.Collections.max(power)) / 2;
+    Files.delete(tmp.resolve("many.json"));
+    Files.delete(tmp.resolve("minnow.json"));
+    Files.delete(tmp.resolve("dive.json"));
+    Files.delete(tmp.resolve("zig.json"));
+    Path f = minnow("{\"name\": \"default\", \"seconds\": 5, \"requirements\": {\"power\": {\"atMost\": "
+        + bound + "}}}");
+    args[1] = f.toString();
+    Cli.Run r = Cli.run(args);
+    assertEquals(0, r.status(), r.toString());
+    JsonNode j = JSON.readTree(r.out());
+    assertEquals(bound, j.get("power_bounds").get("power").asDouble(), 0);
+    assertTrue(j.get("power_bounds").get("peakPower").isNull(), "no peak bound: null, not infinity");
+    long within = 0;
+    for (int k = 0; k < 4; k++) {
+      JsonNode c = j.get("courses").get(k);
+      assertEquals(power.get(k), c.get("power").asDouble(), 0, "the bounds change no course");
+      assertEquals(power.get(k) <= bound, c.get("within_power_bounds").asBoolean(), c.toString());
+      within += c.get("all_in_time").asBoolean() && power.get(k) <= bound ? 1 : 0;
+    }
+    assertTrue(power.stream().anyMatch(p -> p > bound) && power.stream().anyMatch(p -> p <= bound), "" + power);
+    assertEquals(within, j.get("done_within_power_bounds").asLong());
+    Cli.Run table = Cli.run(java.util.Arrays.copyOf(args, args.length - 1));
+    assertTrue(table.out().contains(j.get("done").asLong() + " of 4 courses with every waypoint in time, " + within
+        + " of them within the experiment's power bounds (power <= "), table.out());
   }
 
   @Test
