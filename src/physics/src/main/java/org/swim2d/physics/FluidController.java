@@ -622,14 +622,19 @@ public final class FluidController {
     double ex = bx - ax;
     double ey = by - ay;
     double length = Math.sqrt(ex * ex + ey * ey);
-    if (length == 0 || limbs.jointFace(index, ax, ay, bx, by)) {
+    if (length == 0) {
       return;
     }
+    double exposed = limbs.exposed(index, ax, ay, bx, by); // 1 but for a face covered by a linked neighbour
+    if (exposed == 0) {
+      return;
+    }
+    double wetLength = exposed == 1 ? length : exposed * length;
     double nx = ey / length;
     double ny = -ex / length;
-    hydro.edgeSample(body, ax, ay, velocityX[i], velocityY[i], ex, ey, length, nx, ny, fluid, referenceLength,
-        recording, drag, friction, damping, 9 * index);
-    hydro.edgeSample(body, bx, by, velocityX[i + 1], velocityY[i + 1], ex, ey, length, nx, ny, fluid,
+    hydro.edgeSample(body, ax, ay, velocityX[i], velocityY[i], ex, ey, length, wetLength, nx, ny, fluid,
+        referenceLength, recording, drag, friction, damping, 9 * index);
+    hydro.edgeSample(body, bx, by, velocityX[i + 1], velocityY[i + 1], ex, ey, length, wetLength, nx, ny, fluid,
         referenceLength, recording, drag, friction, damping, 9 * index);
   }
 

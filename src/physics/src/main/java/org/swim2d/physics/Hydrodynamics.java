@@ -236,16 +236,17 @@ final class Hydrodynamics {
 
   /**
    * Pressure drag and skin friction at one end (weight 1/2) of a submerged edge e of length {@code length} with unit
-   * outward normal n, at p moving at v relative to the fluid:
+   * outward normal n, at p moving at v relative to the fluid, on the part {@code wetLength} of it the fluid meets
+   * (the whole edge but for a face a limb's neighbour covers, {@link Limbs}), |e| below:
    * {@code F = -1/2 rho C_D (v.n)^2 (|e|/2) n} when the face leads (v.n > 0), and on every wet edge
    * {@code F = -1/2 rho C_f(Re) |v.t| (v.t) (|e|/2) t}, t = e/|e|, Re = |v.t| L / nu with L the fixture's major
    * axis 2a.
    */
   void edgeSample(Body body, double px, double py, double vx, double vy, double ex, double ey, double length,
-                  double nx, double ny, FluidParams fluid, double referenceLength, boolean recording,
-                  ForceSamples drag, ForceSamples friction, double[] damping, int at) {
+                  double wetLength, double nx, double ny, FluidParams fluid, double referenceLength,
+                  boolean recording, ForceSamples drag, ForceSamples friction, double[] damping, int at) {
     double rho = fluid.density();
-    double half = length / 2;
+    double half = wetLength / 2;
     float sx = (float) px;
     float sy = (float) py;
     double normalSpeed = vx * nx + vy * ny;

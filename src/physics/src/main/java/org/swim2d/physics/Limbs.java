@@ -16,8 +16,9 @@ import org.jbox2d.dynamics.joints.JointEdge;
  * at the flank of a torso.
  * The fluid sees a limb as one slender body cut into pieces, not as so many separate plates:
  * <ul>
- *   <li>a face at which a piece is linked to the next (the link's anchor within a tenth of the face's length of
- *       it, as where two boxes of a chain meet) is covered by the neighbour: no pressure drag or friction on it;</li>
+ *   <li>a face at which a piece is linked to the next (facing the link, within 45 degrees, with the link's anchor on
+ *       it, as where two boxes of a chain meet) is covered by the neighbour as far as the neighbour's extent along
+ *       it reaches: pressure drag and friction act only on the rest of it;</li>
  *   <li>the boundary layer grows along the whole limb: the skin friction's Reynolds number takes the limb's length;
  *   </li>
  *   <li>a piece's chord for the circulatory lift runs along the limb (link to link, or from its link through its
@@ -86,28 +87,41 @@ final class Limbs {
   }
 
   /**
-   * Whether the edge p -> q of body b is a face it is linked by (a link's anchor within a tenth of the edge's length
-   * of it, as where two boxes of a chain meet): the neighbour covers it, so the fluid does not push on it.
+   * The part of the edge p -> q of body b (counter-clockwise, so (e_y, -e_x) points out) that the fluid meets: 1
+   * unless it is a face the body is linked by, one facing the link (its outward normal within 45 degrees of the way
+   * from the ellipse's centre to the link's anchor) with the anchor on it (within a tenth of its length), as where
+   * two boxes of a chain meet. The neighbour covers such a face as far as its own extent along it reaches
+   * (2 support of its ellipse that way), so a face as wide as the next piece feels nothing and a wider one the rest.
    */
-  boolean jointFace(int b, double px, double py, double qx, double qy) {
+  double exposed(int b, double px, double py, double qx, double qy) {
     int d = links[b];
     double ex = qx - px;
     double ey = qy - py;
     double ll = ex * ex + ey * ey;
     if (d == 0 || !(ll > 0)) {
-      return false;
+      return 1;
     }
+    int k = E * b;
+    double l = Math.sqrt(ll);
+    double nx = ey / l;
+    double ny = -ex / l;
     for (int i = 0; i < d; i++) {
+      double ox = anchors[4 * b + 2 * i] - ellipse[k];
+      double oy = anchors[4 * b + 2 * i + 1] - ellipse[k + 1];
+      if (nx * ox + ny * oy < 0.7071 * Math.hypot(ox, oy)) {
+        continue;
+      }
       double ax = anchors[4 * b + 2 * i] - px;
       double ay = anchors[4 * b + 2 * i + 1] - py;
       double t = Math.max(0, Math.min(1, (ax * ex + ay * ey) / ll));
       double dx = ax - t * ex;
       double dy = ay - t * ey;
       if (dx * dx + dy * dy <= 0.01 * ll) {
-        return true;
+        double covered = 2 * support(E * neighbour[2 * b + i], ex / l, ey / l);
+        return Math.max(0, 1 - covered / l);
       }
     }
-    return false;
+    return 1;
   }
 
   /**

@@ -22,7 +22,7 @@ class JointedAddedMassTest {
   void aChainAHundredTimesLighterThanWaterSwimsTheSameAtHalfTheStep() {
     // Measured before the limbs (docs/physics.md section 12): 0.2681 and 0.2649 L/s (1.2 %); without the joint projection (the lent mass alone) 0.2669 and
     // 0.2756 (3.3 %); without the lent mass it tears apart at either step; with neither (each body's implicit step
-    // alone, the model before) 0.249 and 0.161 L/s. With the limbs over 8 periods: 0.652 and 0.643 L/s (1.3 %).
+    // alone, the model before) 0.249 and 0.161 L/s. With the limbs over 8 periods: 0.650 and 0.642 L/s (1.3 %).
     double u16 = cruise(16, 0.01f, 6, 2);
     double u32 = cruise(32, 0.01f, 6, 2);
     assertTrue(u16 > 0.2 && u32 > 0.2, "it swims: " + u16 + ", " + u32);

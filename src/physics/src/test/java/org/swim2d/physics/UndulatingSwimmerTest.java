@@ -10,7 +10,7 @@ import org.junit.jupiter.api.Test;
  * self-propelled eel settles at a mean speed 0.77 times the wave's (their abstract), here lambda = L = 1 m and
  * T = 1 s, so 0.77 L/s. The model's swimmer ({@link Anguilliform}: ten servo-driven boxes, neutrally buoyant,
  * Re = L^2 / (T nu) = 7142 as in Kern and Koumoutsakos 2006 and Gazzola et al. 2011, who took this wave from Carling
- * et al.) swims at 0.654 L/s, 15 % slower, and about as fast cut into 16 boxes: the fluid sees the chain as one limb
+ * et al.) swims at 0.653 L/s, 15 % slower, and about as fast cut into 16 boxes: the fluid sees the chain as one limb
  * (section 12, "Limbs"). This test pins that error, so a change to the model that moves it shows here.
  */
 class UndulatingSwimmerTest {
@@ -24,7 +24,7 @@ class UndulatingSwimmerTest {
 
   @Test
   void theCarlingSwimmerCruisesWithinAFifthOfThePublishedSpeed() {
-    // Measured 0.6535 L/s at 60 x 16 (0.6518 at 60 x 32): -15 % against 0.77. Before the limbs (each box a
+    // Measured 0.6529 L/s at 60 x 16 (0.6512 at 60 x 32): -15 % against 0.77. Before the limbs (each box a
     // separate plate, its joint faces blunt): 0.286 L/s, -63 %.
     double u = cruise(10);
     double error = (u - PUBLISHED) / PUBLISHED;
@@ -33,8 +33,8 @@ class UndulatingSwimmerTest {
 
   @Test
   void cutIntoSixteenBoxesItSwimsAboutAsFast() {
-    // Measured 0.6755 L/s with 16 boxes, 3.4 % above the ten boxes' 0.6535 (20 boxes: 0.686); before the limbs
+    // Measured 0.6743 L/s with 16 boxes, 3.3 % above the ten boxes' 0.6529 (20 boxes: 0.683); before the limbs
     // 0.182 against 0.286 L/s.
-    assertEquals(cruise(10), cruise(16), 0.05 * 0.6535);
+    assertEquals(cruise(10), cruise(16), 0.05 * 0.6529);
   }
 }
