@@ -114,7 +114,8 @@ public record ExperimentSpec(
   public static final Integration GOALS_INTEGRATION = Integration.IMPLICIT;
   /**
    * Where an experiment of requirements evaluates its drives (docs/physics.md, "Convergence"): held over the control
-   * step, as the original does.
+   * step, as the original does. Evaluated at every sub-step they converge the work from 60 x 4, but the frog's speed
+   * still moves 4.9 % from 60 x 8 to 60 x 16, so no cheaper world is the default.
    */
   public static final DriveUpdate GOALS_DRIVE = DriveUpdate.HELD;
   /** The most generations of a restart (the command line's --iterations bound). */
