@@ -16,12 +16,15 @@ import org.swim2d.physics.FluidModel;
 
 /**
  * The fluid models' cost: a case's episode steps in the paper's fluid and in the hydrodynamic model against bare
- * JBox2D stepping the same bodies and joints as many steps, interleaved in one warm JVM (each round one of each, in
- * rotating order), timing only the steps, the fluid's record of the last step off as in the optimizer's evaluations. Prints medians and the median over rounds of each round's ratio.
+ * JBox2D stepping the same bodies and joints as many steps, on swim2d's quiet broad phase (as the episodes run) and
+ * on JBox2D's stock one (docs/performance.md's "bare"), interleaved in one warm JVM (each round one of each, in
+ * rotating order), timing only the steps, the fluid's record of the last step off as in the optimizer's
+ * evaluations. Prints medians and the median over rounds of each round's ratio.
  *
  * <p>Usage: {@code FluidModelCost [seconds] [case...]}, a case a {@link BenchCase} or {@code character=params.csv}
  * (its default experiment at its own settings, e.g. a gallery creature's 60 Hz x 16, 300 control steps); output {@code COST case paper_ms hydro_ms bare_ms
- * paper/bare hydro/bare hydro/paper rounds}.
+ * paper/bare hydro/bare hydro/paper rounds stock_ms paper/stock hydro/stock} (bare: the quiet broad phase; stock:
+ * JBox2D's own).
  */
 public final class FluidModelCost {
   private static volatile double sink;
@@ -71,10 +74,11 @@ public final class FluidModelCost {
     List<double[]> rounds = new ArrayList<>();
     long end = System.nanoTime() + (long) (seconds * 1e9);
     for (int round = 0; System.nanoTime() < end || rounds.size() < 5; round++) {
-      double[] t = new double[3];
-      for (int k = 0; k < 3; k++) {
-        int v = (k + round) % 3;
-        t[v] = v == 0 ? steps(paper, f.params(), steps) : v == 1 ? steps(hydro, f.params(), steps) : bare(f, steps);
+      double[] t = new double[4];
+      for (int k = 0; k < 4; k++) {
+        int v = (k + round) % 4;
+        t[v] = v == 0 ? steps(paper, f.params(), steps) : v == 1 ? steps(hydro, f.params(), steps)
+            : bare(f, steps, v == 2);
       }
       if (round >= 3) { // the first rounds warm up
         rounds.add(t);
@@ -83,9 +87,11 @@ public final class FluidModelCost {
     double[] p = column(rounds, r -> r[0]);
     double[] h = column(rounds, r -> r[1]);
     double[] b = column(rounds, r -> r[2]);
-    System.out.printf(Locale.ROOT, "COST\t%s\t%.4f\t%.4f\t%.4f\t%.3f\t%.3f\t%.3f\t%d%n", f.id(), median(p), median(h),
-        median(b), median(column(rounds, r -> r[0] / r[2])), median(column(rounds, r -> r[1] / r[2])),
-        median(column(rounds, r -> r[1] / r[0])), rounds.size());
+    System.out.printf(Locale.ROOT, "COST\t%s\t%.4f\t%.4f\t%.4f\t%.3f\t%.3f\t%.3f\t%d\t%.4f\t%.3f\t%.3f%n", f.id(),
+        median(p), median(h), median(b), median(column(rounds, r -> r[0] / r[2])),
+        median(column(rounds, r -> r[1] / r[2])), median(column(rounds, r -> r[1] / r[0])), rounds.size(),
+        median(column(rounds, r -> r[3])), median(column(rounds, r -> r[0] / r[3])),
+        median(column(rounds, r -> r[1] / r[3])));
   }
 
   private static double steps(Evaluator e, double[] x, int steps) {
@@ -101,8 +107,8 @@ public final class FluidModelCost {
     return ms;
   }
 
-  private static double bare(Subject f, int steps) {
-    BareWorld w = BareWorld.build(f.spec(), f.settings(), f.settings().world(), true);
+  private static double bare(Subject f, int steps, boolean quiet) {
+    BareWorld w = BareWorld.build(f.spec(), f.settings(), f.settings().world(), quiet);
     long t0 = System.nanoTime();
     sink += w.run(steps);
     return (System.nanoTime() - t0) / 1e6;

@@ -65,16 +65,49 @@ final class Hydrodynamics {
    * Skin-friction coefficient of one side of a flat plate at Reynolds number {@code re}: Blasius (1908)
    * {@code 1.328 / sqrt(Re)} (laminar), and above {@link #TRANSITION_RE} the larger of that and Prandtl-Schlichting's
    * {@code 0.455 / (log10 Re)^2.58 - 1700 / Re} (transition at 5e5, turbulent beyond; Schlichting, Boundary-Layer
-   * Theory), so the law is continuous.
+   * Theory), so the law is continuous. The turbulent term's {@code 0.455 (log10 Re)^-2.58} is read from
+   * {@link #turbulentTable} (within 2e-6 of it), not computed by three transcendental functions per sample.
    */
   static double frictionCoefficient(double re) {
     double laminar = 1.328 / Math.sqrt(re);
     if (re <= TRANSITION_RE) {
       return laminar;
     }
-    // 0.455 (log10 Re)^-2.58 as exp(-2.58 ln(log10 Re)): the same number, two fifths cheaper than StrictMath.pow
-    double turbulent = 0.455 * StrictMath.exp(-2.58 * StrictMath.log(StrictMath.log10(re))) - 1700 / re;
-    return Math.max(laminar, turbulent);
+    return Math.max(laminar, turbulentPowerLaw(re) - 1700 / re);
+  }
+
+  // 0.455 (log10 Re)^-2.58 tabulated per binary exponent e of Re (Re = m 2^e, 1 <= m < 2) at TABLE_POINTS + 1
+  // equally spaced mantissas, read by linear interpolation in m: the law's curvature in m keeps that within 2e-6
+  // of the law (measured over Re 5e5 to 1e15 in HydroDragTest), well inside the law's own few per cent.
+  private static final int TABLE_POINTS = 128;
+  private static final int TABLE_FIRST_EXPONENT = 18; // 2^18 < 5e5
+  private static final int TABLE_LAST_EXPONENT = 50; // Re below 2^51 = 2.3e15
+  private static final double[] TURBULENT = turbulentTable();
+
+  /** The table: row e - 18 holds 0.455 (log10 (m 2^e))^-2.58 at m = 1 + i / 128, i = 0..128 (StrictMath). */
+  private static double[] turbulentTable() {
+    int rows = TABLE_LAST_EXPONENT - TABLE_FIRST_EXPONENT + 1;
+    double[] t = new double[rows * (TABLE_POINTS + 1)];
+    for (int r = 0; r < rows; r++) {
+      for (int i = 0; i <= TABLE_POINTS; i++) {
+        double re = StrictMath.scalb(1 + (double) i / TABLE_POINTS, TABLE_FIRST_EXPONENT + r);
+        t[r * (TABLE_POINTS + 1) + i] = 0.455 * StrictMath.pow(StrictMath.log10(re), -2.58);
+      }
+    }
+    return t;
+  }
+
+  /** 0.455 (log10 re)^-2.58 for re above 2^18, from the table (exactly computed beyond it). */
+  static double turbulentPowerLaw(double re) {
+    int e = Math.getExponent(re);
+    if (e < TABLE_FIRST_EXPONENT || e > TABLE_LAST_EXPONENT) {
+      return 0.455 * StrictMath.exp(-2.58 * StrictMath.log(StrictMath.log10(re)));
+    }
+    double x = (Math.scalb(re, -e) - 1) * TABLE_POINTS; // 0 <= x < TABLE_POINTS, exact
+    int i = (int) x;
+    double f = x - i;
+    int at = (e - TABLE_FIRST_EXPONENT) * (TABLE_POINTS + 1) + i;
+    return TURBULENT[at] + f * (TURBULENT[at + 1] - TURBULENT[at]);
   }
 
   /**
@@ -292,7 +325,21 @@ final class Hydrodynamics {
    */
   static void addDamping(Body body, double px, double py, double c, double dx, double dy, double[] damping,
                                  int at) {
-    addJacobian(body, px, py, px, py, c * dx * dx, c * dx * dy, c * dy * dx, c * dy * dy, damping, at);
+    // Rank one: J_p^T d = (d_x, d_y, r x d), so the term is c j j^T.
+    Vec2 center = body.getWorldCenter();
+    double jw = (px - center.x) * dy - (py - center.y) * dx;
+    double cx = c * dx;
+    double cy = c * dy;
+    double cw = c * jw;
+    damping[at] += cx * dx;
+    damping[at + 1] += cx * dy;
+    damping[at + 2] += cx * jw;
+    damping[at + 3] += cy * dx;
+    damping[at + 4] += cy * dy;
+    damping[at + 5] += cy * jw;
+    damping[at + 6] += cw * dx;
+    damping[at + 7] += cw * dy;
+    damping[at + 8] += cw * jw;
   }
 
   /**

@@ -98,6 +98,18 @@ class HydroDragTest {
   }
 
   @Test
+  void theTabulatedTurbulentLawIsTheLaw() {
+    // Hydrodynamics reads 0.455 (log10 Re)^-2.58 from a table; 4001 Reynolds numbers from 5e5 to 1e15.
+    double worst = 0;
+    for (int k = 0; k <= 4000; k++) {
+      double re = 5e5 * Math.pow(2e9, k / 4000.0);
+      double law = 0.455 * StrictMath.pow(StrictMath.log10(re), -2.58);
+      worst = Math.max(worst, Math.abs(Hydrodynamics.turbulentPowerLaw(re) - law) / law);
+    }
+    assertEquals(0, worst, 2e-6, "largest relative error");
+  }
+
+  @Test
   void aPlateAtFiveDegreesHasTheThinAerofoilLift() {
     SwimWorld w = world(FluidParams.hydrodynamic().withPressureDrag(0).withViscosity(0));
     double c = 1.0;
