@@ -21,6 +21,29 @@ class LimbsTest {
     w.world().createJoint(def);
   }
 
+  /**
+   * The fluid's force (fx, fy) on a 1 m rod of this thickness centred at (0, 5), turned by angle, moving at vx:
+   * one box, or four joined end to end.
+   */
+  static double[] rod(FluidParams fluid, double thickness, double angle, double vx, boolean cut) {
+    SwimWorld w = HydroDragTest.world(fluid);
+    if (!cut) {
+      return force(w, vx, 0, Scenes.box(w, 1.0, thickness, 1f, 0, 5, angle));
+    }
+    Body[] pieces = new Body[4];
+    double c = Math.cos(angle);
+    double s = Math.sin(angle);
+    for (int i = 0; i < 4; i++) {
+      double r = -0.375 + 0.25 * i;
+      pieces[i] = Scenes.box(w, 0.25, thickness, 1f, r * c, 5 + r * s, angle);
+    }
+    for (int i = 0; i < 3; i++) {
+      double r = -0.25 + 0.25 * i;
+      join(w, pieces[i], pieces[i + 1], r * c, 5 + r * s);
+    }
+    return force(w, vx, 0, pieces);
+  }
+
   /** The fluid's force on the bodies, all moving at (vx, vy), from one apply(): fx, fy, summed. */
   static double[] force(SwimWorld w, double vx, double vy, Body... bodies) {
     for (Body b : bodies) {
@@ -40,18 +63,8 @@ class LimbsTest {
     // Edge-on at 0.5 m/s (Re 5000 on the rod's metre): the front face's pressure drag and the friction on both
     // sides with Re on the whole length. Four separate plates would each meet the stream with a blunt face and
     // a boundary layer of their own quarter metre.
-    SwimWorld one = HydroDragTest.world(FLUID);
-    Body rod = Scenes.box(one, 1.0, 0.05, 1f, 0, 5, 0);
-    double[] whole = force(one, -0.5, 0, rod);
-    SwimWorld four = HydroDragTest.world(FLUID);
-    Body[] pieces = new Body[4];
-    for (int i = 0; i < 4; i++) {
-      pieces[i] = Scenes.box(four, 0.25, 0.05, 1f, -0.375 + 0.25 * i, 5, 0);
-    }
-    for (int i = 0; i < 3; i++) {
-      join(four, pieces[i], pieces[i + 1], -0.25 + 0.25 * i, 5);
-    }
-    double[] cut = force(four, -0.5, 0, pieces);
+    double[] whole = rod(FLUID, 0.05, 0, -0.5, false);
+    double[] cut = rod(FLUID, 0.05, 0, -0.5, true);
     assertEquals(whole[0], cut[0], 1e-3 * Math.abs(whole[0]));
     assertEquals(0, cut[1], 1e-7);
   }
@@ -61,22 +74,8 @@ class LimbsTest {
     // At 5 degrees, the thin-aerofoil lift of the whole chord (pressure drag and friction off).
     FluidParams lift = FluidParams.hydrodynamic().withPressureDrag(0).withViscosity(0);
     double alpha = Math.toRadians(5);
-    SwimWorld one = HydroDragTest.world(lift);
-    Body rod = Scenes.box(one, 1.0, 0.01, 1f, 0, 5, alpha);
-    double[] whole = force(one, 1, 0, rod);
-    SwimWorld four = HydroDragTest.world(lift);
-    Body[] pieces = new Body[4];
-    double c = Math.cos(alpha);
-    double s = Math.sin(alpha);
-    for (int i = 0; i < 4; i++) {
-      double r = -0.375 + 0.25 * i;
-      pieces[i] = Scenes.box(four, 0.25, 0.01, 1f, r * c, 5 + r * s, alpha);
-    }
-    for (int i = 0; i < 3; i++) {
-      double r = -0.25 + 0.25 * i;
-      join(four, pieces[i], pieces[i + 1], r * c, 5 + r * s);
-    }
-    double[] cut = force(four, 1, 0, pieces);
+    double[] whole = rod(lift, 0.01, alpha, 1, false);
+    double[] cut = rod(lift, 0.01, alpha, 1, true);
     assertEquals(whole[1], cut[1], 0.01 * Math.abs(whole[1]));
   }
 
