@@ -163,7 +163,11 @@ public record Evaluator(CharacterSpec character, ExperimentSpec experiment, Epis
    * ({@link BlowUp#id}), which the search turns into its penalty and counts by cause.
    */
   public Evaluation evaluation(double[] params) {
-    EpisodeResult r = evaluate(params);
+    return evaluationOf(evaluate(params));
+  }
+
+  /** {@link #evaluation(double[])} of an episode already run. */
+  public static Evaluation evaluationOf(EpisodeResult r) {
     Evaluation e = Evaluation.of(r.notSimulated() ? Double.NaN : r.objective(), r.constraints());
     return r.blowUp() == null ? e : e.because(r.blowUp().id());
   }

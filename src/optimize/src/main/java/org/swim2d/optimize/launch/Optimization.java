@@ -49,6 +49,7 @@ import org.swim2d.optimize.setting.Setting;
 import org.swim2d.optimize.sweep.TaskState;
 import org.swim2d.search.Cancellation;
 import org.swim2d.search.CmaesSearch;
+import org.swim2d.search.Evaluation;
 import org.swim2d.search.EvaluationPool;
 import org.swim2d.search.GenerationStats;
 import org.swim2d.search.Problem;
@@ -92,7 +93,8 @@ public final class Optimization {
   }
 
   /** What a job produced. */
-  record Outcome(Job job, SearchResult result, EpisodeResult best, RunTimes times, FirstFeasible firstFeasible) {}
+  record Outcome(Job job, SearchResult result, EpisodeResult best, Evaluation told, RunTimes times,
+      FirstFeasible firstFeasible) {}
 
   private final OptimizationRequest request;
   private final List<Job> jobs;
@@ -452,7 +454,7 @@ public final class Optimization {
       } catch (UncheckedIOException e) {
         throw stopped(e, job.folder(), journal.abort(e));
       }
-      return new Outcome(job, result, best, times, journal.firstFeasible());
+      return new Outcome(job, result, best, journal.told(), times, journal.firstFeasible());
     }
   }
 
@@ -520,7 +522,7 @@ public final class Optimization {
   }
 
   /** ", feasible" or ", INFEASIBLE (violation v)": whether the best meets every requirement. */
-  private static String feasibility(org.swim2d.search.Evaluation best) {
+  private static String feasibility(Evaluation best) {
     return best.feasible() ? ", feasible (every requirement holds)"
         : ", INFEASIBLE (total violation " + Numbers.brief(best.violation()) + ")";
   }
@@ -555,10 +557,15 @@ public final class Optimization {
       double[] x = w.bestX().stream().mapToDouble(Double::doubleValue).toArray();
       Infeasibility.explain(o.best(), j.character(), x, j.episode()).forEach(out::println);
     }
-    double replayed = goals ? o.best().objective() : o.best().cost();
+    // Like with like: for requirements the search was told the worse of the run's step and half of it (StepCheck).
+    double replayed = goals ? o.told().value() : o.best().cost();
     if (replayed != w.bestCost() && !(goals && w.bestCost() == CmaesSearch.NON_FINITE_PENALTY)) {
       out.println("  WARNING: replaying the best vector gave " + (goals ? "objective " : "cost ") + replayed
           + ", the search saw " + w.bestCost() + " (evaluations should be deterministic)");
+    }
+    if (goals && o.told().value() > o.best().objective()) {
+      out.println("  objective " + Numbers.brief(o.best().objective()) + " at this step, "
+          + Numbers.brief(o.told().value()) + " at half of it (the step check tells the search the worse)");
     }
     Statistics.print(out, o.best(), o.best().steps() / j.episode().world().hz());
     out.println("  wrote " + j.folder().resolve(RunDirectory.PARAMS) + " (and history.csv, run.json, "

@@ -9,6 +9,7 @@ import java.util.Objects;
 import java.util.TreeMap;
 import org.swim2d.optimize.cost.EpisodeResult;
 import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.search.Evaluation;
 import org.swim2d.search.GenerationStats;
 import org.swim2d.search.RestartResult;
 import org.swim2d.search.RestartState;
@@ -51,6 +52,8 @@ public final class RunJournal implements SearchListener, AutoCloseable {
   /** The run's identity ({@link RunRecord#identity()}), in every checkpoint. */
   private final String identity;
   private FirstFeasible firstFeasible;
+  /** What the search was told of the winner, from {@link #finish}'s replays. */
+  private Evaluation told;
 
   /**
    * Starts the journal of a new run ({@code resume} empty) or of a resumed one: rewrites history.csv with the
@@ -157,9 +160,13 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     if (result.best().isPresent()) {
       best = evaluator.evaluate(result.bestVector());
       terms = RunRecord.termsOf(best);
+      told = Evaluator.evaluationOf(best);
       if (!best.goals().isEmpty()) {
         goals = new java.util.LinkedHashMap<>(GoalsJson.map(best.goals(), best.blownUp()));
-        goals.put("stepCheck", StepCheck.of(evaluator).record(result.bestVector()));
+        StepCheck check = StepCheck.of(evaluator);
+        EpisodeResult half = check.finerEpisode(result.bestVector());
+        goals.put("stepCheck", check.record(half));
+        told = check.told(best, half);
       }
       dir.writeParams(record.character().layout(), result.bestVector(), record.metadata(result.best().get()));
     }
@@ -234,6 +241,15 @@ public final class RunJournal implements SearchListener, AutoCloseable {
   /** When the requirements first held, or null (not yet, or none). */
   public FirstFeasible firstFeasible() {
     return firstFeasible;
+  }
+
+  /**
+   * What the search was told of the winner, replayed by {@link #finish} (null before it, or if nothing was
+   * evaluated): for an experiment of requirements the step check's worse of the two steps ({@link StepCheck#told}),
+   * which is what a deterministic replay must give again, not the episode at the run's step alone.
+   */
+  public Evaluation told() {
+    return told;
   }
 
   /** Every row so far, by restart then generation. */

@@ -42,10 +42,27 @@ record StepCheck(Evaluator nominal, Evaluator finer) implements Problem {
   @Override
   public Evaluation evaluate(double[] x) {
     Evaluation a = nominal.evaluation(x);
-    if (finer == null || !a.feasible() || a.nonFinite()) {
-      return a;
-    }
-    return worse(a, finer.evaluation(x));
+    return checks(a) ? worse(a, finer.evaluation(x)) : a;
+  }
+
+  /** Whether the search also evaluates at half the step a candidate whose evaluation at the run's step is {@code a}. */
+  private boolean checks(Evaluation a) {
+    return finer != null && a.feasible() && !a.nonFinite();
+  }
+
+  /** The episode of {@code x} at half the step, or null if the check is off. */
+  public EpisodeResult finerEpisode(double[] x) {
+    return finer == null ? null : finer.evaluate(x);
+  }
+
+  /**
+   * What {@link #evaluate} tells the search of a stroke, from its episodes already run: {@code atStep} at the run's
+   * step and {@code atHalf} at half of it (null if the check is off). A replay of the winner compares this, not
+   * the episode at the run's step alone, with what the search saw.
+   */
+  public Evaluation told(EpisodeResult atStep, EpisodeResult atHalf) {
+    Evaluation a = Evaluator.evaluationOf(atStep);
+    return atHalf != null && checks(a) ? worse(a, Evaluator.evaluationOf(atHalf)) : a;
   }
 
   /**
@@ -69,13 +86,17 @@ record StepCheck(Evaluator nominal, Evaluator finer) implements Problem {
    * objective; {@code {"checked": false}} when the check is off.
    */
   public Map<String, Object> record(double[] x) {
+    return record(finerEpisode(x));
+  }
+
+  /** {@link #record(double[])} from the winner's episode at half the step ({@link #finerEpisode}; null: off). */
+  public Map<String, Object> record(EpisodeResult r) {
     Map<String, Object> m = new LinkedHashMap<>();
     if (finer == null) {
       m.put("checked", false);
       return m;
     }
     WorldSettings w = finerWorld();
-    EpisodeResult r = finer.evaluate(x);
     m.put("checked", true);
     m.put("hz", w.hz());
     m.put("substeps", w.substeps());

@@ -2,6 +2,7 @@ package org.swim2d.optimize.cli;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -52,6 +53,14 @@ class RequirementsSearchTest {
 
       JsonNode outcome = JSON.readTree(run.resolve("run.json").toFile()).get("outcome");
       assertTrue(outcome.get("bestGoals").get("success").asBoolean(), "seed " + seed + ": " + outcome);
+      // The search saw the worse of the two steps' objectives (the step check), and the replay says so, not that
+      // the evaluations were not deterministic (the chain's work is larger at half the step for both seeds).
+      double atStep = outcome.get("bestGoals").get("objective").get("value").asDouble();
+      double atHalf = outcome.get("bestGoals").get("stepCheck").get("objective").asDouble();
+      assertEquals(Math.max(atStep, atHalf), outcome.get("bestCost").asDouble(), 0, outcome.toString());
+      assertFalse(r.out().contains("WARNING"), r.out());
+      assertEquals(atHalf > atStep, r.out().contains(" at half of it (the step check tells the search the worse)"),
+          r.out());
       JsonNode first = outcome.get("firstFeasible");
       long evaluations = outcome.get("evaluations").asLong();
       assertTrue(evaluations < BUDGET + 12, "at most one generation past its budget: " + evaluations);
