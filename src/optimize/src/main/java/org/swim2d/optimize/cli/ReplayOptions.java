@@ -2,9 +2,14 @@ package org.swim2d.optimize.cli;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
+import org.swim2d.control.EpisodeSettings;
 import org.swim2d.control.base.InputException;
+import org.swim2d.control.base.Legacy;
 import org.swim2d.optimize.io.Numbers;
+import org.swim2d.optimize.io.ParameterSet;
 import org.swim2d.optimize.replay.Replay;
+import org.swim2d.optimize.run.FluidLine;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
@@ -51,7 +56,31 @@ public final class ReplayOptions {
   /** The words checked first, then the fluid options, then the files. */
   Replay replay(CommandSpec spec, FluidOptions fluid) {
     List<String> checked = replayWords(spec);
-    return Replay.read(checked, fluid.settings(), fluid::settings);
+    Replay replay = Replay.read(checked, fluid.settings(), fluid::settings);
+    madeElsewhere(replay).ifPresent(note -> {
+      spec.commandLine().getErr().println(note);
+      spec.commandLine().getErr().flush();
+    });
+    return replay;
+  }
+
+  /**
+   * A note when the file's {@code # fluid:} or {@code # legacy:} line records a fluid, step or legacy switches
+   * other than those it is replayed in (the experiment's, with the options over them): a stroke optimized in the
+   * hydrodynamic model or at 60 Hz x 1 swims otherwise in another world, and nothing else would say so. Empty
+   * when they agree or the file records neither (a hand-made file, the original's format).
+   */
+  static Optional<String> madeElsewhere(Replay replay) {
+    ParameterSet p = replay.params();
+    return FluidLine.parse(p.get("fluid").orElse(null), p.get("legacy").orElse(null))
+        .filter(made -> !describe(made).equals(describe(replay.settings())))
+        .map(made -> "note: " + replay.file() + " was optimized in " + describe(made) + "; replayed in "
+            + describe(replay.settings()) + " (the experiment's, with the options given); options for what "
+            + "differs replay it as made");
+  }
+
+  private static String describe(EpisodeSettings s) {
+    return FluidLine.describe(s) + ", legacy " + Legacy.format(s.legacy());
   }
 
   /** {@code --seconds} checked, or {@code fallback} if it was not given. */
