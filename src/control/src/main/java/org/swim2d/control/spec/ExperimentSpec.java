@@ -113,11 +113,11 @@ public record ExperimentSpec(
    */
   public static final Integration GOALS_INTEGRATION = Integration.IMPLICIT;
   /**
-   * Where an experiment of requirements evaluates its drives (docs/physics.md, "Convergence"): held over the control
-   * step, as the original does. Evaluated at every sub-step they converge the work from 60 x 4, but the frog's speed
-   * still moves 4.9 % from 60 x 8 to 60 x 16, so no cheaper world is the default.
+   * Where an experiment of requirements evaluates its drives (docs/physics.md, "Convergence"): at every physics
+   * sub-step. Held over the control step, as the original does, the gallery eel's work still moved 4.9 % from 60 x 16
+   * to 60 x 32; evaluated at every sub-step, strokes optimized at 60 x 16 move by at most 3 % (the cost is the same).
    */
-  public static final DriveUpdate GOALS_DRIVE = DriveUpdate.HELD;
+  public static final DriveUpdate GOALS_DRIVE = DriveUpdate.SUBSTEP;
   /** The most generations of a restart (the command line's --iterations bound). */
   public static final int MAX_ITERATIONS = 10_000_000;
   /** The largest population (the search's own bound). */
@@ -234,8 +234,8 @@ public record ExperimentSpec(
   /**
    * How the world of this experiment steps when no option says otherwise: for an experiment of eq.-9 weights the
    * original's ({@link WorldSettings#defaults()}: 60 Hz, one physics step, 8/3 iterations), bit for bit; for one of
-   * requirements {@link #GOALS_SUBSTEPS} physics steps per control step and the {@link #GOALS_INTEGRATION} drag; then
-   * the keys of its {@code "world"}.
+   * requirements {@link #GOALS_SUBSTEPS} physics steps per control step, the {@link #GOALS_INTEGRATION} drag and the
+   * {@link #GOALS_DRIVE} drives; then the keys of its {@code "world"}.
    */
   public WorldSettings world() {
     WorldSettings base = WorldSettings.defaults();

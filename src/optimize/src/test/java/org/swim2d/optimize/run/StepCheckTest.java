@@ -17,6 +17,8 @@ import org.swim2d.control.load.CharacterLoader;
 import org.swim2d.control.spec.CharacterSpec;
 import org.swim2d.control.spec.ExperimentSpec;
 import org.swim2d.optimize.cost.Evaluator;
+import org.swim2d.physics.DriveUpdate;
+import org.swim2d.physics.Integration;
 import org.swim2d.physics.WorldSettings;
 import org.swim2d.search.Evaluation;
 
@@ -60,6 +62,11 @@ class StepCheckTest {
     assertTrue(nominal.evaluation(START).feasible(), "holds at the run's step");
 
     StepCheck check = StepCheck.of(nominal);
+    // The default world of requirements (docs/physics.md, "The default"): 60 x 16, the implicit drag, the drives
+    // evaluated at every sub-step; checked at 60 x 32 in the same.
+    assertEquals(WorldSettings.defaults().withSubsteps(16).withIntegration(Integration.IMPLICIT)
+        .withDrive(DriveUpdate.SUBSTEP), coarse.world());
+    assertEquals(coarse.world().withSubsteps(32), check.finerWorld());
     assertEquals(2 * n, check.finerWorld().substeps());
     assertEquals(nominal.settings().world().hz(), check.finerWorld().hz(), "the same control rate");
     Evaluation told = check.evaluate(START);
