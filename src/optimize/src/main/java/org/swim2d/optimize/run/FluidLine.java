@@ -28,7 +28,8 @@ public final class FluidLine {
    * params.csv's {@code # fluid:} line: {@code density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz}, with
    * {@code x 8 substeps} after the rate when the world takes more than one physics step per control step and
    * {@code , implicit drag} when it integrates the drag implicitly, {@code , substep drive} when it evaluates the
-   * drives at every physics step (a line without it: held over the control step, as every file written before).
+   * drives at every one of several physics steps (a line without it: held over the control step, as every file
+   * written before; with one physics step both are the same arithmetic, so the line names none).
    */
   public static String describe(EpisodeSettings s) {
     FluidParams f = s.fluid();
@@ -38,7 +39,8 @@ public final class FluidLine {
         + Numbers.format(s.world().hz()) + " Hz"
         + (s.world().substeps() == 1 ? "" : " x " + s.world().substeps() + " substeps")
         + (s.world().integration() == Integration.EXPLICIT ? "" : ", " + s.world().integration().key() + " drag")
-        + (s.world().drive() == DriveUpdate.HELD ? "" : ", " + s.world().drive().key() + " drive")
+        + (s.world().drive() == DriveUpdate.HELD || s.world().substeps() == 1 ? ""
+            : ", " + s.world().drive().key() + " drive")
         + (f.model() == FluidModel.PAPER ? "" : modelDescription(f));
   }
 

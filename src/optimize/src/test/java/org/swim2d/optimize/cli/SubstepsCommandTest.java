@@ -129,6 +129,10 @@ class SubstepsCommandTest {
     assertEquals(org.swim2d.physics.DriveUpdate.SUBSTEP,
         org.swim2d.optimize.run.FluidLine.parse(fluidLine, null).orElseThrow().world().drive(),
         "params.csv reads back as it was written");
+    org.swim2d.control.EpisodeSettings single = org.swim2d.control.EpisodeSettings.defaults();
+    assertEquals(org.swim2d.optimize.run.FluidLine.describe(single), org.swim2d.optimize.run.FluidLine.describe(
+        single.withWorld(single.world().withDrive(org.swim2d.physics.DriveUpdate.SUBSTEP))),
+        "one physics step per control step: both drives are the same arithmetic, the line names none");
     String before = "density 1.1, drag 0.7, p 1, C_b 1, flow 0, lift 0, 60 Hz x 16 substeps, implicit drag";
     org.swim2d.physics.WorldSettings old = org.swim2d.optimize.run.FluidLine.parse(before, null).orElseThrow().world();
     assertEquals(org.swim2d.physics.DriveUpdate.HELD, old.drive(), "a file written before the setting: held");
