@@ -26,7 +26,11 @@ import java.util.List;
  *       else μ_i / χ; χ = 2^(1/(5n)), k1 = 3, k2 = 5 (Atamna et al. 2017);
  *   <li>ours: if every candidate of the generation violates requirement i and its best's g_i &gt;= g⁻_i (the
  *       violation did not fall), μ_i then doubles ({@link #PENALTY_GROWTH}), the penalty increase of augmented
- *       Lagrangian methods (Nocedal and Wright 2006, Algorithm 17.4), and is no longer re-estimated.
+ *       Lagrangian methods (Nocedal and Wright 2006, Algorithm 17.4), and is no longer re-estimated;
+ *   <li>ours: after {@link #RECOVER_AFTER} generations in a row without a feasible candidate (the candidates may
+ *       violate different requirements, none of them all), μ_i doubles for each requirement the best violates
+ *       (pycma raises μ_i while the update point's g_i &gt; 0) and the handler looks for a feasible candidate
+ *       again, told the squared violation as before the first (pycma's {@code find_feasible}).
  * </ul>
  *
  * <b>Find feasible first</b>: until the candidates of an ask hold a feasible one, the engine is told the violation
@@ -60,7 +64,8 @@ import java.util.List;
  * 0.119 by generation 98. The rest is pycma's algorithm 1 with Atamna et al.'s constants.
  *
  * <p>The state ({@link #state()}: the phase, the update count, λ, μ, which constraints are set, the previous
- * (f, g)) goes into every checkpoint, so a resumed search continues bit for bit.
+ * (f, g), the stretch without a feasible candidate) goes into every checkpoint, so a resumed search continues bit
+ * for bit; a state of the version before the stretch was kept (one number shorter) reads with a stretch of 0.
  *
  * @implNote One instance per restart, used from that restart's thread only.
  */
@@ -73,6 +78,11 @@ public final class AugmentedLagrangian implements ValueTransform {
   public static final double LAMBDA_DAMPING = 5;
   /** μ of a requirement whose violation did not fall, after a generation without a feasible candidate. */
   public static final double PENALTY_GROWTH = 2;
+  /**
+   * Generations in a row without a feasible candidate after which the handler looks for a feasible one again (told
+   * the squared violation, as before the first): {@link #PENALTY_GROWTH} had as many doublings to bring one back.
+   */
+  public static final int RECOVER_AFTER = 10;
 
   private final int n;
   private final int m;
@@ -85,6 +95,8 @@ public final class AugmentedLagrangian implements ValueTransform {
   private boolean hasPrevious;
   private double previousF;
   private final double[] previousG;
+  /** Generations of the Lagrangian phase in a row, up to the last, that sampled no feasible candidate. */
+  private int infeasibleStreak;
 
   private AugmentedLagrangian(int dimension, int constraints) {
     if (dimension < 1 || constraints < 1) {
@@ -113,9 +125,10 @@ public final class AugmentedLagrangian implements ValueTransform {
    */
   public static AugmentedLagrangian restore(int dimension, int constraints, List<Double> state) {
     AugmentedLagrangian a = new AugmentedLagrangian(dimension, constraints);
-    if (state.size() != 4 + 4 * constraints) {
+    if (state.size() != 5 + 4 * constraints && state.size() != 4 + 4 * constraints) {
       throw new IllegalArgumentException("an augmented Lagrangian of " + constraints + " constraints has "
-          + (4 + 4 * constraints) + " numbers of state, the checkpoint holds " + state.size());
+          + (5 + 4 * constraints) + " numbers of state (" + (4 + 4 * constraints) + " before its infeasible streak "
+          + "was kept), the checkpoint holds " + state.size());
     }
     a.finding = flag(state.get(0));
     double updates = state.get(1);
@@ -135,6 +148,14 @@ public final class AugmentedLagrangian implements ValueTransform {
         throw new IllegalArgumentException("an augmented Lagrangian's coefficients are finite and >= 0, constraint "
             + i + " has lambda " + a.lambda[i] + ", mu " + a.mu[i]);
       }
+    }
+    if (state.size() == 5 + 4 * constraints) {
+      double streak = state.get(4 + 4 * constraints);
+      if (!(streak >= 0 && streak < RECOVER_AFTER) || streak != Math.rint(streak)) {
+        throw new IllegalArgumentException("an augmented Lagrangian's infeasible streak is a whole number in [0, "
+            + RECOVER_AFTER + "), was " + streak);
+      }
+      a.infeasibleStreak = (int) streak;
     }
     return a;
   }
@@ -227,12 +248,31 @@ public final class AugmentedLagrangian implements ValueTransform {
         grow[i] = allViolate && g[best][i] >= previousG[i] && mu[i] > 0;
       }
     }
+    // A stretch without any feasible candidate, the candidates violating different requirements (none of them all,
+    // so none doubled above: the frog's speed, pitch and depth) or their doublings not bringing one back: look for
+    // a feasible candidate again, told the squared violation as before the first (pycma's
+    // ConstrainedFitnessAL.find_feasible), and double μ_i of each requirement the best by h violates, the update
+    // point by which pycma raises μ_i while its g_i > 0. Once per stretch, not per generation: around a vertex of
+    // k active requirements a population holds a feasible candidate with odds of about 2^-k, and a doubling each
+    // generation without one would wall the vertex in.
+    boolean sampledFeasible = evaluations.stream().anyMatch(Evaluation::feasible);
+    infeasibleStreak = sampledFeasible ? 0 : infeasibleStreak + 1;
+    boolean recover = infeasibleStreak >= RECOVER_AFTER;
+    if (recover) {
+      for (int i = 0; i < m; i++) {
+        grow[i] |= g[best][i] > 0 && mu[i] > 0;
+      }
+    }
     adapt(f[best], g[best], penalised(g));
     for (int i = 0; i < m; i++) {
       if (grow[i]) {
         mu[i] *= PENALTY_GROWTH;
         set[i] = true; // no longer re-estimated from the spread
       }
+    }
+    if (recover) {
+      infeasibleStreak = 0;
+      finding = true; // h again from the first generation that holds a feasible candidate, with these coefficients
     }
   }
 
@@ -387,11 +427,11 @@ public final class AugmentedLagrangian implements ValueTransform {
 
   /**
    * [finding (1/0), updates, has previous (1/0), previous f, λ_0..λ_{m-1}, μ_0..μ_{m-1}, set_0..set_{m-1} (1/0),
-   * previous g_0..g_{m-1}].
+   * previous g_0..g_{m-1}, infeasible streak].
    */
   @Override
   public List<Double> state() {
-    List<Double> s = new ArrayList<>(4 + 4 * m);
+    List<Double> s = new ArrayList<>(5 + 4 * m);
     s.add(finding ? 1.0 : 0.0);
     s.add((double) updates);
     s.add(hasPrevious ? 1.0 : 0.0);
@@ -408,6 +448,7 @@ public final class AugmentedLagrangian implements ValueTransform {
     for (double v : previousG) {
       s.add(v);
     }
+    s.add((double) infeasibleStreak);
     return List.copyOf(s);
   }
 

@@ -143,9 +143,10 @@ final class RestartRun {
     }
     if (stagnation.on() && t.infeasibleStreak > stagnation.generations()) {
       // A feasible best, then more than a window of generations without a feasible candidate: the constraint handler
-      // had a whole window to bring the population back to the feasible side and did not (its penalties grow only
-      // while every candidate violates the same requirement), so the restart stagnates. Its feasible best did not
-      // settle, though: like a diverged restart it lets the next one start (RestartResult#diverged).
+      // had a whole window to bring the population back to the feasible side and did not (the augmented Lagrangian
+      // doubles its penalties and, after ten such generations, looks for a feasible candidate again), so the restart
+      // stagnates. Its feasible best did not settle, though: like a diverged restart it lets the next one start
+      // (RestartResult#diverged).
       return Optional.of(new StopCondition(StopCriterion.STAGNATION, stagnation.generations(),
           NO_FEASIBLE_WORDS + " in the last " + t.infeasibleStreak + " generations, more than the window of "
               + stagnation.generations() + where));

@@ -144,7 +144,7 @@ class AugmentedLagrangianTest {
     assertArrayEquals(new double[] {0.25, 13, 0.01}, a.values(infeasible), 1e-15, "f plays no part yet");
     a.update(generation(infeasible));
     assertTrue(a.findingFeasible(), "nothing adapts without a feasible candidate");
-    assertEquals(List.of(1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), a.state());
+    assertEquals(List.of(1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), a.state());
 
     // The first feasible candidate: these candidates are told h already, with coefficients from their spread.
     List<Evaluation> mixed = List.of(Evaluation.of(4, 1, -1), Evaluation.of(2, 3, 1), Evaluation.of(6, -1, -3),
@@ -168,6 +168,13 @@ class AugmentedLagrangianTest {
   /** p_i(g) = λ_i g + μ_i g² / 2 where μ_i g &gt;= -λ_i. */
   private static double penalty(AugmentedLagrangian a, int i, double g) {
     return a.lambda()[i] * g + a.mu()[i] * g * g / 2;
+  }
+
+  /** p_i(g), its constant -λ_i² / (2 μ_i) where μ_i g &lt; -λ_i. */
+  private static double clipped(AugmentedLagrangian a, int i, double g) {
+    double l = a.lambda()[i];
+    double m = a.mu()[i];
+    return m * g < -l ? -l * l / (2 * m) : penalty(a, i, g);
   }
 
   private static ValueTransform.Generation generation(List<Evaluation> e) {
@@ -199,6 +206,53 @@ class AugmentedLagrangianTest {
     a.update(generation(mixed));
     double ratio = a.mu()[0] / before;
     assertTrue(ratio >= 1 / chi - 1e-12 && ratio <= StrictMath.pow(chi, 0.25) + 1e-12, "ratio " + ratio);
+  }
+
+  /**
+   * A stretch without a feasible candidate where the candidates violate different requirements, none of them all
+   * (the doubling above never fires): after {@link AugmentedLagrangian#RECOVER_AFTER} such generations the handler
+   * tells the squared violation again, as before the first feasible candidate, and doubles μ of the requirement the
+   * generation's best violates; from the next feasible candidate on it tells h again, with those coefficients.
+   */
+  @Test
+  void aStretchWithoutFeasibleCandidatesLooksForOneAgain() {
+    AugmentedLagrangian a = AugmentedLagrangian.start(2, 2);
+    List<Evaluation> mixed = List.of(Evaluation.of(4, 1, -1), Evaluation.of(2, -1, 1), Evaluation.of(6, -1, -3),
+        Evaluation.of(0, 2, 2));
+    a.values(mixed);
+    a.update(generation(mixed));
+    assertFalse(a.findingFeasible());
+    // Each candidate violates one requirement, the two halves different ones; the best by h is the cheapest: f = 0
+    // with a small violation of requirement 0.
+    List<Evaluation> split = List.of(Evaluation.of(0, 0.1, -1), Evaluation.of(3, 0.2, -1), Evaluation.of(3, -1, 0.2),
+        Evaluation.of(4, -1, 0.3));
+    double[] mu = a.mu();
+    for (int k = 1; k < AugmentedLagrangian.RECOVER_AFTER; k++) {
+      a.update(generation(split));
+      assertFalse(a.findingFeasible(), "generation " + k + " of the stretch");
+    }
+    double[] before = a.mu();
+    double chi = StrictMath.pow(2, 1.0 / 10);
+    for (int i = 0; i < 2; i++) {
+      assertTrue(before[i] <= mu[i] * StrictMath.pow(chi, 0.25 * AugmentedLagrangian.RECOVER_AFTER) + 1e-12,
+          "no doubling while some candidate holds each requirement: " + Arrays.toString(before));
+    }
+    a.update(generation(split));
+    assertTrue(a.findingFeasible(), "the tenth generation without a feasible candidate");
+    double ratio = a.mu()[0] / before[0];
+    assertTrue(ratio >= 2 / chi - 1e-12 && ratio <= 2 * StrictMath.pow(chi, 0.25) + 1e-12,
+        "the best by h violates requirement 0: doubled, besides Atamna et al.'s step; ratio " + ratio);
+    assertTrue(a.mu()[1] <= before[1] * StrictMath.pow(chi, 0.25) + 1e-12, "requirement 1: Atamna et al.'s step");
+    assertArrayEquals(new double[] {0.01, 0.04, 0.04, 0.09}, a.values(split), 1e-15, "the squared violation");
+    double[] lambda = a.lambda();
+    double[] h = a.values(mixed); // a feasible candidate again: h, with the coefficients kept
+    assertFalse(a.findingFeasible());
+    assertArrayEquals(lambda, a.lambda(), 0);
+    assertEquals(6 + clipped(a, 0, -1) + clipped(a, 1, -3), h[2], 1e-12, "the feasible candidate");
+    // The state holds the streak, and a checkpoint of the format before it (without) reads with 0.
+    List<Double> old = a.state().subList(0, 4 + 4 * 2);
+    assertEquals(a.state().subList(0, 12), AugmentedLagrangian.restore(2, 2, old).state().subList(0, 12));
+    assertEquals(0.0, AugmentedLagrangian.restore(2, 2, old).state().get(12));
   }
 
   @Test
@@ -254,7 +308,7 @@ class AugmentedLagrangianTest {
       search.run(TWO_ACTIVE, stopAt, cancel, ResumePoint.NONE);
       RestartState state = last.get(0);
       assertEquals(at, state.engine().iteration());
-      assertEquals(4 + 4 * 3, state.transform().size());
+      assertEquals(5 + 4 * 3, state.transform().size());
       ResumePoint point = new ResumePoint(List.of(), List.of(state));
       assertEquals(full, search.run(TWO_ACTIVE, SearchListener.NONE, new Cancellation(), point), "from " + at);
     }

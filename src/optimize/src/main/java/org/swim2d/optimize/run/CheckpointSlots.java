@@ -33,7 +33,12 @@ import org.swim2d.search.RestartState;
  */
 public final class CheckpointSlots {
   /** The format of the state files. */
-  public static final String FORMAT = "swim2d-checkpoint/3";
+  public static final String FORMAT = "swim2d-checkpoint/4";
+  /**
+   * The state files before the augmented Lagrangian kept its own stretch without feasible candidates: the same
+   * fields, its transform state one number shorter (read as a stretch of 0 by AugmentedLagrangian#restore).
+   */
+  static final String FORMAT_3 = "swim2d-checkpoint/3";
   /** The state files before the search kept its infeasible streak (RestartState#infeasibleStreak): 0 then. */
   static final String FORMAT_2 = "swim2d-checkpoint/2";
   /** The state files before the search kept its best, stagnation window, transform and plan beside the engine. */
@@ -223,7 +228,7 @@ public final class CheckpointSlots {
     if (c == null || c.restart() == null) {
       throw new InputException(f + ": not a swim2d checkpoint (" + (c == null || c.format() == null
           ? "no format" : "format \"" + Messages.value(c.format()) + "\"") + "; this version reads "
-          + FORMAT + ", " + FORMAT_2 + " and " + FORMAT_1 + ")");
+          + FORMAT + ", " + FORMAT_3 + ", " + FORMAT_2 + " and " + FORMAT_1 + ")");
     }
     if (c.restart().restart() != restart) {
       throw new InputException(f + ": holds restart " + c.restart().restart());
@@ -232,7 +237,7 @@ public final class CheckpointSlots {
   }
 
   /**
-   * The checkpoint a state file's tree holds, in this format, format 2 or format 1; one without a restart if it names
+   * The checkpoint a state file's tree holds, in this format, format 3, 2 or 1; one without a restart if it names
    * neither (null for no object at all).
    */
   private static Checkpoint checkpoint(JsonNode tree) throws IOException {
@@ -240,7 +245,7 @@ public final class CheckpointSlots {
       return null;
     }
     String format = tree.path("format").asText(null);
-    if (FORMAT.equals(format) || FORMAT_2.equals(format)) {
+    if (FORMAT.equals(format) || FORMAT_3.equals(format) || FORMAT_2.equals(format)) {
       if (FORMAT_2.equals(format) && tree.path("restart") instanceof ObjectNode r) {
         if (!r.has("causes")) {
           r.putObject("causes"); // written before penalised evaluations were counted by cause: none counted

@@ -122,7 +122,7 @@ class InterruptResumeTest {
       Path run = tmp.resolve("goals-kill-" + pause.replace(':', '-'));
       Child.start(run, pause, with(goals, "--out", run.toString())).killed();
       assertTrue(CheckpointSlots.states(run).stream()
-          .allMatch(st -> st.transform().size() == 4 + 4 * 2), "the Lagrangian's state of two constraints");
+          .allMatch(st -> st.transform().size() == 5 + 4 * 2), "the Lagrangian's state of two constraints");
       Cli.Run resumed = Cli.run("--resume", run.toString(), "--quiet", "--threads", "2");
       assertEquals(0, resumed.status(), pause + ": " + resumed);
       for (String f : List.of("params.csv", "history.csv")) {

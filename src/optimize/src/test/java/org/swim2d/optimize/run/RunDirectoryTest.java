@@ -280,7 +280,7 @@ class RunDirectoryTest {
     assertEquals(List.of(state), CheckpointSlots.states(run.folder()), "every part, bit for bit");
     Path slot = run.file("state/restart-2.1.json");
     var json = new com.fasterxml.jackson.databind.ObjectMapper();
-    assertEquals("swim2d-checkpoint/3", json.readTree(slot.toFile()).get("format").asText());
+    assertEquals("swim2d-checkpoint/4", json.readTree(slot.toFile()).get("format").asText());
 
     // A feasible best and a stretch of generations without a feasible candidate since: the count reads back.
     var streak = new org.swim2d.search.RestartState(2, 77, 6, cma.snapshot(), 1, 1,
@@ -306,12 +306,22 @@ class RunDirectoryTest {
     tree2.put("digest", Digests.of(json.writeValueAsBytes(tree2)));
     Files.writeString(slot, tree2.toString());
     assertEquals(java.util.Map.of(), CheckpointSlots.states(run.folder()).get(0).causes());
-    tree2.put("format", "swim2d-checkpoint/3");
-    tree2.remove("digest");
-    tree2.put("digest", Digests.of(json.writeValueAsBytes(tree2)));
-    Files.writeString(slot, tree2.toString());
-    InputException missing = assertThrows(InputException.class, () -> CheckpointSlots.states(run.folder()));
-    assertTrue(missing.getMessage().contains("damaged checkpoint"), "format 3 has every field: " + missing);
+    for (String every : List.of("swim2d-checkpoint/3", "swim2d-checkpoint/4")) {
+      tree2.put("format", every);
+      tree2.remove("digest");
+      tree2.put("digest", Digests.of(json.writeValueAsBytes(tree2)));
+      Files.writeString(slot, tree2.toString());
+      InputException missing = assertThrows(InputException.class, () -> CheckpointSlots.states(run.folder()));
+      assertTrue(missing.getMessage().contains("damaged checkpoint"), every + " has every field: " + missing);
+    }
+    // Format 3 (before the augmented Lagrangian kept its stretch in its transform state): the same fields.
+    CheckpointSlots.write(run.folder(), streak);
+    var tree3 = (com.fasterxml.jackson.databind.node.ObjectNode) json.readTree(slot.toFile());
+    tree3.put("format", "swim2d-checkpoint/3");
+    tree3.remove("digest");
+    tree3.put("digest", Digests.of(json.writeValueAsBytes(tree3)));
+    Files.writeString(slot, tree3.toString());
+    assertEquals(List.of(streak), CheckpointSlots.states(run.folder()), "format 3 reads as written");
     CheckpointSlots.write(run.folder(), state);
 
     // Format 1 (before the search kept its own part): the engine's best is the restart's.
