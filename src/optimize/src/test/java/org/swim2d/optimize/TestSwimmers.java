@@ -36,12 +36,13 @@ public final class TestSwimmers {
   /**
    * The chain's requirement experiment: 3 s under quadratic drag, at least 0.08 m/s and level within 0.5 rad after
    * the first second, least work, a budget of {@code budget} evaluations; one physics step per 60-Hz step (its
-   * {@code world}), so the tests of the search's mechanics stay short (the default's 16 sub-steps cost 16 times).
+   * {@code world}, its step check at 60 x 2 with the drives held, as measured), so the tests of the search's
+   * mechanics stay short (the default's 16 sub-steps cost 16 times).
    */
   public static String chainCruise(long budget) {
     return chain("{\"name\": \"default\", \"seconds\": 3, \"settle\": 1, \"fluid\": {\"dragExponent\": 2},"
         + " \"requirements\": {\"speed\": {\"atLeast\": 0.08}, \"pitch\": {\"atMost\": 0.5}},"
         + " \"objective\": {\"minimize\": \"work\"}, \"search\": {\"maxEvaluations\": " + budget + "},"
-        + " \"world\": {\"substeps\": 1, \"integration\": \"explicit\"}}");
+        + " \"world\": {\"substeps\": 1, \"integration\": \"explicit\", \"drive\": \"held\"}}");
   }
 }

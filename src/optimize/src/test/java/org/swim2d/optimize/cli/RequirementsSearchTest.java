@@ -43,6 +43,7 @@ class RequirementsSearchTest {
 
   @Test
   void aBodyOnlyChainMeetsItsRequirementsWithinItsBudgetAndEveryOutputSaysSo() throws IOException {
+    boolean worseAtHalf = false;
     for (long seed : new long[] {1, 2}) {
       Path run = out.resolve("seed" + seed);
       Cli.Run r = Cli.run(chain.toString(), "--seed", Long.toString(seed), "--threads", "1", "--quiet", "--out",
@@ -53,14 +54,15 @@ class RequirementsSearchTest {
 
       JsonNode outcome = JSON.readTree(run.resolve("run.json").toFile()).get("outcome");
       assertTrue(outcome.get("bestGoals").get("success").asBoolean(), "seed " + seed + ": " + outcome);
-      // The search saw the worse of the two steps' objectives (the step check), and the replay says so, not that
-      // the evaluations were not deterministic (the chain's work is larger at half the step for both seeds).
+      // The search saw the worse of the two steps' objectives (the step check), and the summary says so when half
+      // the step was the worse, not that the evaluations were not deterministic (before, it did whenever it was).
       double atStep = outcome.get("bestGoals").get("objective").get("value").asDouble();
       double atHalf = outcome.get("bestGoals").get("stepCheck").get("objective").asDouble();
       assertEquals(Math.max(atStep, atHalf), outcome.get("bestCost").asDouble(), 0, outcome.toString());
       assertFalse(r.out().contains("WARNING"), r.out());
       assertEquals(atHalf > atStep, r.out().contains(" at half of it (the step check tells the search the worse)"),
           r.out());
+      worseAtHalf |= atHalf > atStep;
       JsonNode first = outcome.get("firstFeasible");
       long evaluations = outcome.get("evaluations").asLong();
       assertTrue(evaluations < BUDGET + 12, "at most one generation past its budget: " + evaluations);
@@ -88,6 +90,7 @@ class RequirementsSearchTest {
             "seed " + seed + ": " + f + " for 1 and 2 threads");
       }
     }
+    assertTrue(worseAtHalf, "a winner whose work is larger at half the step (the case the summary once misread)");
   }
 
   /**
