@@ -158,16 +158,11 @@ public final class RunJournal implements SearchListener, AutoCloseable {
     Map<String, Double> terms = Map.of();
     Map<String, Object> goals = Map.of();
     if (result.best().isPresent()) {
-      best = evaluator.evaluate(result.bestVector());
-      terms = RunRecord.termsOf(best);
-      told = Evaluator.evaluationOf(best);
-      if (!best.goals().isEmpty()) {
-        goals = new java.util.LinkedHashMap<>(GoalsJson.map(best.goals(), best.blownUp()));
-        StepCheck check = StepCheck.of(evaluator);
-        EpisodeResult half = check.finerEpisode(result.bestVector());
-        goals.put("stepCheck", check.record(half));
-        told = check.told(best, half);
-      }
+      WinnerReplay winner = WinnerReplay.of(evaluator, result.bestVector());
+      best = winner.best();
+      terms = winner.terms();
+      goals = winner.goals();
+      told = winner.told();
       dir.writeParams(record.character().layout(), result.bestVector(), record.metadata(result.best().get()));
     }
     List<GenerationStats> ordered = sorted(rows);
