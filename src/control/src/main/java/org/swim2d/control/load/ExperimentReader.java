@@ -228,24 +228,8 @@ final class ExperimentReader {
             + substeps);
       }
     }
-    Integration integration = null;
-    if (w.has("integration")) {
-      String key = w.text("integration");
-      try {
-        integration = Integration.of(key);
-      } catch (IllegalArgumentException e) {
-        throw w.get("integration").error("must be \"explicit\" or \"implicit\", was " + Messages.value(key));
-      }
-    }
-    DriveUpdate drive = null;
-    if (w.has("drive")) {
-      String key = w.text("drive");
-      try {
-        drive = DriveUpdate.of(key);
-      } catch (IllegalArgumentException e) {
-        throw w.get("drive").error("must be \"held\" or \"substep\", was " + Messages.value(key));
-      }
-    }
+    Integration integration = word(w, "integration", Integration::of, "\"explicit\" or \"implicit\"");
+    DriveUpdate drive = word(w, "drive", DriveUpdate::of, "\"held\" or \"substep\"");
     WorldSpec spec = new WorldSpec(hz, substeps, w.integer("velocityIterations", 0, 1, MAX_SOLVER_ITERATIONS),
         w.integer("positionIterations", -1, 0, MAX_SOLVER_ITERATIONS), integration, drive);
     double control = Double.isNaN(hz) ? WorldSettings.defaults().hz() : hz;
@@ -321,5 +305,21 @@ final class ExperimentReader {
       values.put(term, w.nonNegative(term, 0));
     }
     return ExperimentSpec.Weights.of(Terms.weightNames(), values);
+  }
+
+  /**
+   * {@code w}'s word {@code key} as {@code of} reads it, or null when absent; a word {@code of} refuses is one line
+   * naming the {@code choices}.
+   */
+  private static <T> T word(JsonNodes w, String key, java.util.function.Function<String, T> of, String choices) {
+    if (!w.has(key)) {
+      return null;
+    }
+    String text = w.text(key);
+    try {
+      return of.apply(text);
+    } catch (IllegalArgumentException e) {
+      throw w.get(key).error("must be " + choices + ", was " + Messages.value(text));
+    }
   }
 }
